@@ -1,0 +1,65 @@
+// Validation and run_params round trip of tapsim's configuration.
+#include "tapsim_config.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <type_traits>
+
+#include "gn/core/error.hpp"
+
+namespace gn::tapsim {
+
+void Config::validate() const {
+  if (db.empty()) usage_error("--db must name a file");
+  if (n <= 0) usage_error("--n must be positive, got {}", n);
+  if (taps < 0) usage_error("--taps must be >= 0, got {}", taps);
+  if (!(tap.gamma >= 0.0) || !std::isfinite(tap.gamma))
+    usage_error("--gamma must be >= 0, got {}", tap.gamma);
+  if (!(radius > 0.0)) usage_error("--radius must be positive, got {}", radius);
+  if (!(world.width > 2.0 * radius) || !std::isfinite(world.width))
+    usage_error("--width {} is not wider than a grain (diameter {})", world.width, 2.0 * radius);
+  if (!(tap.nu > 0.0)) usage_error("--nu must be positive, got {}", tap.nu);
+  const auto& k = world.contact;
+  if (!(k.kn > 0.0)) usage_error("--kn must be positive, got {}", k.kn);
+  if (!(k.ks > 0.0)) usage_error("--ks must be positive, got {}", k.ks);
+  if (!(k.gamma_n >= 0.0)) usage_error("--gamma-n must be >= 0, got {}", k.gamma_n);
+  if (!(k.gamma_s >= 0.0)) usage_error("--gamma-s must be >= 0, got {}", k.gamma_s);
+  if (!(k.mu >= 0.0)) usage_error("--mu must be >= 0, got {}", k.mu);
+  if (!(world.dt > 0.0)) usage_error("--dt must be positive, got {}", world.dt);
+  if (!(world.gravity > 0.0)) usage_error("--gravity must be positive, got {}", world.gravity);
+  if (!(world.skin > 0.0)) usage_error("--skin must be positive, got {}", world.skin);
+  if (equilibrium.check_every == 0) usage_error("--check-every must be positive");
+  if (!(equilibrium.v_tol > 0.0))
+    usage_error("--v-tol must be positive, got {}", equilibrium.v_tol);
+  if (!(equilibrium.max_relax > 0.0))
+    usage_error("--max-relax must be positive, got {}", equilibrium.max_relax);
+  if (!(deposit_fraction > 0.0 && deposit_fraction < 0.6))
+    usage_error("--deposit-fraction must be in (0, 0.6), got {}", deposit_fraction);
+  if (progress_every < 0.0) usage_error("--progress-every must be >= 0, got {}", progress_every);
+}
+
+store::Params to_params(Config c) {
+  store::Params out;
+  visit_run_params(c, [&](const char* name, const auto& value, const char*) {
+    out[name] = fmt::format("{}", value);  // shortest round-trip form for doubles
+  });
+  return out;
+}
+
+void from_params(Config& c, const store::Params& params) {
+  visit_run_params(c, [&](const char* name, auto& value, const char*) {
+    const auto it = params.find(name);
+    if (it == params.end()) runtime_error("stored run has no parameter '{}'", name);
+    const std::string& text = it->second;
+    using T = std::remove_reference_t<decltype(value)>;
+    T parsed{};
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), parsed);
+    if (ec != std::errc() || end != text.data() + text.size())
+      runtime_error("stored parameter {} = '{}' is not a valid value", name, text);
+    value = parsed;
+  });
+}
+
+}  // namespace gn::tapsim

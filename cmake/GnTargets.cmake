@@ -1,0 +1,42 @@
+# Interface targets carrying the project's build policy; every gn target links them PRIVATE.
+
+# Determinism: no fused multiply-add contraction, no fast-math; the same binary, parameters
+# and seed must give bit-identical snapshots.
+add_library(gn_determinism INTERFACE)
+target_compile_options(gn_determinism INTERFACE -ffp-contract=off -fno-fast-math)
+
+add_library(gn_warnings INTERFACE)
+target_compile_options(gn_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
+  -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wdouble-promotion
+  -Wformat=2 -Wimplicit-fallthrough)
+if(GN_WARNINGS_AS_ERRORS)
+  target_compile_options(gn_warnings INTERFACE -Werror)
+endif()
+
+add_library(gn_sanitizers INTERFACE)
+if(GN_SANITIZE)
+  target_compile_options(gn_sanitizers INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(gn_sanitizers INTERFACE -fsanitize=address,undefined)
+endif()
+
+# gn_add_library(NAME SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
+# Creates gn_<NAME> with alias gn::<NAME>, public headers in libs/<NAME>/include.
+function(gn_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(gn_${name} STATIC ${ARG_SOURCES})
+  add_library(gn::${name} ALIAS gn_${name})
+  target_include_directories(gn_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(gn_${name}
+    PUBLIC ${ARG_PUBLIC_DEPS}
+    PRIVATE ${ARG_PRIVATE_DEPS} gn_determinism gn_warnings gn_sanitizers)
+  target_link_libraries(gn_${name} INTERFACE gn_sanitizers)
+endfunction()
+
+# gn_add_executable(NAME SOURCES ... DEPS ...)
+function(gn_add_executable name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} gn_determinism gn_warnings gn_sanitizers)
+endfunction()

@@ -1,0 +1,8 @@
+# gn::core: vectors, errors, RNG, version. Depends on nothing else in the project.
+configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+gn_add_library(core
+  SOURCES
+    ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
+    src/rng.cpp
+    src/error.cpp
+  PUBLIC_DEPS Eigen3::Eigen fmt::fmt)

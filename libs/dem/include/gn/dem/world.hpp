@@ -1,0 +1,110 @@
+// The DEM world: disks in a box with a flat floor and two vertical walls, open at the top,
+// under gravity. Owns the particle state, the contact histories and the time step.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "gn/dem/cell_list.hpp"
+#include "gn/dem/contact_law.hpp"
+#include "gn/dem/particles.hpp"
+
+namespace gn::dem {
+
+/// Parameters of the world (DESIGN §3). Units: d, m, sqrt(d/g).
+struct WorldConfig {
+  ContactParams contact;  ///< contact law, grain-grain and grain-wall alike
+  double dt = 1.0e-4;     ///< time step [sqrt(d/g)]
+  double gravity = 1.0;   ///< acceleration of gravity along -y [g]
+  double width = 13.39;   ///< inner width of the box: walls at x = 0 and x = width [d]
+  double skin = 0.1;      ///< Verlet-list skin: pairs closer than R_i + R_j + skin are tracked [d]
+};
+
+/// Partner codes of wall contacts (the j of a ContactRecord).
+enum class Wall : std::int32_t { Floor = -1, Left = -2, Right = -3 };
+
+/// One live contact (overlap > 0) as stored in a snapshot. j >= 0 is a grain (i < j);
+/// j < 0 a wall (see Wall). Normal n points from j (or the wall) to i; fn, ft are the force
+/// on i along n and t = (-n_y, n_x); xi is the tangential spring; (cx, cy) the contact point.
+struct ContactRecord {
+  std::int32_t i;
+  std::int32_t j;
+  double fn;
+  double ft;
+  double xi;
+  double cx;
+  double cy;
+};
+
+/// Kinematics of the box: vertical position of the floor (and walls) and its velocity.
+struct BoxState {
+  double y = 0.0;
+  double v = 0.0;
+};
+
+/// Velocity-Verlet integration (kick-drift-kick) of disks with the contact law of
+/// ContactLaw. A step: v += F/m dt/2; x += v dt; F = F(x, v_half, box); v += F/m dt/2
+/// (the same splitting as LAMMPS' nve/sphere: damping forces see the half-step velocity).
+/// Forces are summed in a fixed order (gravity, walls, then pairs by (i, j)) so results do
+/// not depend on when the neighbour list was rebuilt: the same state gives bit-identical
+/// trajectories, which makes resume from a stored snapshot bit-exact.
+class World {
+ public:
+  /// Takes the particles as they are. If `forces_valid` is false the initial forces are
+  /// computed from the state; if true (restored state) the stored forces are used as is.
+  World(const WorldConfig& config, Particles particles, BoxState box = {},
+        bool forces_valid = false);
+
+  /// Advances one step; the box moves to `box_next` (its state at t + dt).
+  void step(const BoxState& box_next);
+
+  [[nodiscard]] const Particles& particles() const { return p_; }
+  [[nodiscard]] Particles& mutable_particles() { return p_; }
+  [[nodiscard]] const WorldConfig& config() const { return config_; }
+  [[nodiscard]] const BoxState& box() const { return box_; }
+  [[nodiscard]] std::uint64_t steps() const { return steps_; }
+
+  /// All live contacts, grain-grain sorted by (i, j) then wall contacts by (i, wall).
+  [[nodiscard]] std::vector<ContactRecord> contacts() const;
+  /// Number of live contacts of each grain (walls included).
+  [[nodiscard]] std::vector<int> contact_counts() const;
+  /// Restores tangential springs of stored contacts (after constructing from a snapshot).
+  void restore_springs(const std::vector<ContactRecord>& stored);
+  /// Sets the step counter (restored from a snapshot).
+  void set_steps(std::uint64_t steps) { steps_ = steps; }
+
+  /// Kinetic energy, translational plus rotational [m g d].
+  [[nodiscard]] double kinetic_energy() const;
+  /// Number of neighbour-list rebuilds so far (diagnostics and benchmarks).
+  [[nodiscard]] std::uint64_t rebuilds() const { return rebuilds_; }
+
+ private:
+  struct Pair {
+    std::uint32_t i, j;
+    double xi;  ///< tangential spring, 0 while not touching
+    double fn, ft;
+    bool touching;
+  };
+  struct WallSpring {
+    double xi = 0.0, fn = 0.0, ft = 0.0;
+    bool touching = false;
+  };
+
+  void rebuild_pairs();
+  void compute_forces();  ///< gravity + walls + pairs, with the current positions/velocities
+  void wall_forces(std::size_t k);
+  void pair_forces();
+  [[nodiscard]] bool needs_rebuild() const;
+
+  WorldConfig config_;
+  ContactLaw law_;
+  Particles p_;
+  BoxState box_;
+  std::uint64_t steps_ = 0;
+  std::uint64_t rebuilds_ = 0;
+  std::vector<Pair> pairs_;
+  std::vector<WallSpring> walls_;      ///< 3 per grain: floor, left, right
+  std::vector<double> x_ref_, y_ref_;  ///< positions at the last rebuild
+};
+
+}  // namespace gn::dem

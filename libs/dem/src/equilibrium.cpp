@@ -1,0 +1,55 @@
+// Contact-set signature of the load-bearing grains and the speed test.
+#include "gn/dem/equilibrium.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gn::dem {
+
+void EquilibriumDetector::reset(std::uint64_t step) {
+  start_ = step;
+  stable_since_ = step;
+  signature_.clear();
+  have_signature_ = false;
+  rattlers_ = 0;
+}
+
+bool EquilibriumDetector::update(const World& world) {
+  const std::uint64_t step = world.steps();
+  if ((step - start_) % p_.check_every != 0) return false;
+
+  const std::vector<ContactRecord> contacts = world.contacts();
+  const std::size_t n = world.particles().size();
+  std::vector<int> count(n, 0);
+  std::vector<char> on_floor(n, 0);
+  std::vector<std::int64_t> signature;
+  signature.reserve(contacts.size());
+  for (const ContactRecord& c : contacts) {
+    ++count[static_cast<std::size_t>(c.i)];
+    if (c.j >= 0) ++count[static_cast<std::size_t>(c.j)];
+    if (c.j == static_cast<std::int32_t>(Wall::Floor)) on_floor[static_cast<std::size_t>(c.i)] = 1;
+    signature.push_back((static_cast<std::int64_t>(c.i) << 32) + (c.j + 8));
+  }
+  rattlers_ = 0;
+  for (std::size_t k = 0; k < n; ++k) rattlers_ += (count[k] == 1 && on_floor[k]) ? 1 : 0;
+  const bool all_touch = std::find(count.begin(), count.end(), 0) == count.end();
+
+  if (!have_signature_ || signature != signature_) {
+    signature_ = std::move(signature);
+    have_signature_ = true;
+    stable_since_ = step;
+    return false;
+  }
+  if (!all_touch || step - stable_since_ < p_.stable_steps) return false;
+
+  const Particles& p = world.particles();
+  const double v2 = p_.v_tol * p_.v_tol;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (count[k] == 1 && on_floor[k]) continue;  // free roller
+    const double spin = p.r[k] * p.omega[k];
+    if (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k] > v2 || spin * spin > v2) return false;
+  }
+  return true;
+}
+
+}  // namespace gn::dem

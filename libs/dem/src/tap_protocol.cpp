@@ -1,0 +1,49 @@
+// Half-sine tap and relaxation loop.
+#include "gn/dem/tap_protocol.hpp"
+
+#include <cmath>
+
+#include "gn/core/error.hpp"
+
+namespace gn::dem {
+
+RelaxResult relax(World& world, EquilibriumDetector& detector) {
+  const auto& eq = detector.params();
+  const double dt = world.config().dt;
+  const auto max_steps = static_cast<std::uint64_t>(std::ceil(eq.max_relax / dt));
+  const std::uint64_t start = world.steps();
+  detector.reset(start);
+  RelaxResult result;
+  while (true) {
+    if (detector.update(world)) break;
+    if (world.steps() - start >= max_steps) {
+      result.capped = true;
+      break;
+    }
+    world.step(BoxState{0.0, 0.0});
+  }
+  result.relax_time = static_cast<double>(world.steps() - start) * dt;
+  result.rattlers = detector.rattlers();
+  result.steps = world.steps() - start;
+  return result;
+}
+
+RelaxResult tap(World& world, const TapParams& tap, EquilibriumDetector& detector) {
+  if (!(tap.gamma >= 0.0)) usage_error("tap intensity Gamma must be >= 0, got {}", tap.gamma);
+  const double dt = world.config().dt;
+  const double a = tap.amplitude(world.config().gravity);
+  const double w = 2.0 * std::numbers::pi * tap.nu;
+  const double duration = 0.5 / tap.nu;
+  const std::uint64_t start = world.steps();
+  // Box time t_k = k dt after the tap starts; the motion covers every t_k < duration.
+  for (std::uint64_t k = 1; static_cast<double>(k) * dt < duration; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    world.step(BoxState{a * std::sin(w * t), a * w * std::cos(w * t)});
+  }
+  world.step(BoxState{0.0, 0.0});
+  RelaxResult result = relax(world, detector);
+  result.steps = world.steps() - start;
+  return result;
+}
+
+}  // namespace gn::dem

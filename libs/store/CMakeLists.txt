@@ -1,0 +1,15 @@
+# gn::store: the SQLite results database (schema from schemas/, runs, snapshots).
+# The schema files are compiled into the library so the tools need no data files at run time.
+set(GN_SCHEMA_FILES ${PROJECT_SOURCE_DIR}/schemas/001_initial.sql)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GN_SCHEMA_FILES})
+file(READ ${PROJECT_SOURCE_DIR}/schemas/001_initial.sql GN_SCHEMA_001)
+configure_file(src/schema_sql.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/schema_sql.cpp @ONLY)
+
+gn_add_library(store
+  SOURCES
+    src/database.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/schema_sql.cpp
+    src/run_store.cpp
+    src/snapshot_store.cpp
+  PUBLIC_DEPS gn::core SQLite::SQLite3)
+target_include_directories(gn_store PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -1,0 +1,96 @@
+// SQLite connection with the project's schema, checks and pragmas; statements and transactions.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace gn::store {
+
+/// PRAGMA application_id of our databases ("GNET").
+inline constexpr std::int32_t kApplicationId = 0x474E4554;
+
+enum class OpenMode {
+  ReadWrite,  ///< create the file and the schema if missing, migrate an older schema
+  ReadOnly,   ///< the file must exist and hold our schema
+};
+
+/// An open results database. Opening checks, before writing anything, that the file is an
+/// SQLite database of ours and not of a newer schema (else UsageError, file unchanged);
+/// then sets WAL mode, foreign keys and a busy timeout so that concurrent writers on one
+/// machine wait for each other instead of failing.
+class Database {
+ public:
+  Database(const std::string& path, OpenMode mode);
+  ~Database();
+  Database(const Database&) = delete;
+  Database& operator=(const Database&) = delete;
+
+  /// Runs one or more statements without results.
+  void exec(std::string_view sql);
+  [[nodiscard]] sqlite3* handle() const { return db_; }
+  [[nodiscard]] const std::string& path() const { return path_; }
+  [[nodiscard]] int schema_version() const;
+  [[nodiscard]] std::int64_t last_insert_rowid() const;
+
+  /// Throws RuntimeError naming the database and `what` if rc is an error code.
+  void check(int rc, std::string_view what) const;
+
+ private:
+  void open_checked(OpenMode mode);
+  sqlite3* db_ = nullptr;
+  std::string path_;
+};
+
+/// A prepared statement: bind by 1-based index, step, read columns by 0-based index.
+class Statement {
+ public:
+  Statement(Database& db, std::string_view sql);
+  ~Statement();
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  Statement& bind(int index, std::int64_t value);
+  Statement& bind(int index, int value) { return bind(index, static_cast<std::int64_t>(value)); }
+  Statement& bind(int index, double value);
+  Statement& bind(int index, std::string_view value);
+  Statement& bind(int index, std::nullopt_t);
+  Statement& bind(int index, const std::optional<double>& value);
+
+  /// Steps once: true if a row is available, false when done.
+  bool step();
+  /// Steps a statement that returns no rows, then resets it for reuse.
+  void run();
+  void reset();
+
+  [[nodiscard]] std::int64_t column_int(int index) const;
+  [[nodiscard]] double column_double(int index) const;
+  [[nodiscard]] std::string column_text(int index) const;
+  [[nodiscard]] bool column_is_null(int index) const;
+  [[nodiscard]] std::optional<double> column_optional_double(int index) const;
+
+ private:
+  Database& db_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+/// BEGIN IMMEDIATE ... COMMIT; rolls back if destroyed before commit(). IMMEDIATE takes the
+/// write lock up front, so two writers never deadlock on a lock upgrade.
+class Transaction {
+ public:
+  explicit Transaction(Database& db);
+  ~Transaction();
+  Transaction(const Transaction&) = delete;
+  Transaction& operator=(const Transaction&) = delete;
+  void commit();
+
+ private:
+  Database& db_;
+  bool done_ = false;
+};
+
+}  // namespace gn::store

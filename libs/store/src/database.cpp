@@ -1,0 +1,208 @@
+// Opening (with schema checks and migration), statements and transactions.
+#include "gn/store/database.hpp"
+
+#include <sqlite3.h>
+
+#include <filesystem>
+
+#include "gn/core/error.hpp"
+#include "schema_sql.hpp"
+
+namespace gn::store {
+namespace {
+
+constexpr int kBusyTimeoutMs = 120000;
+
+}  // namespace
+
+Database::Database(const std::string& path, OpenMode mode) : path_(path) {
+  if (mode == OpenMode::ReadOnly && !std::filesystem::exists(path))
+    usage_error("database '{}' does not exist", path);
+  if (std::filesystem::is_directory(path)) usage_error("database '{}' is a directory", path);
+  const int flags = mode == OpenMode::ReadOnly ? SQLITE_OPEN_READONLY
+                                               : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  const int rc = sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr);
+  if (rc != SQLITE_OK) {
+    const std::string msg = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
+    sqlite3_close(db_);
+    db_ = nullptr;
+    usage_error("cannot open database '{}': {}", path, msg);
+  }
+  sqlite3_extended_result_codes(db_, 1);
+  sqlite3_busy_timeout(db_, kBusyTimeoutMs);
+  try {
+    open_checked(mode);
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+Database::~Database() {
+  if (db_) sqlite3_close(db_);
+}
+
+void Database::check(int rc, std::string_view what) const {
+  if (rc == SQLITE_OK || rc == SQLITE_ROW || rc == SQLITE_DONE) return;
+  runtime_error("database '{}': {}: {}", path_, what, sqlite3_errmsg(db_));
+}
+
+void Database::exec(std::string_view sql) {
+  char* err = nullptr;
+  const std::string text(sql);
+  const int rc = sqlite3_exec(db_, text.c_str(), nullptr, nullptr, &err);
+  if (rc != SQLITE_OK) {
+    const std::string msg = err ? err : sqlite3_errstr(rc);
+    sqlite3_free(err);
+    runtime_error("database '{}': {}", path_, msg);
+  }
+}
+
+int Database::schema_version() const {
+  Statement st(const_cast<Database&>(*this), "PRAGMA user_version");
+  st.step();
+  return static_cast<int>(st.column_int(0));
+}
+
+std::int64_t Database::last_insert_rowid() const { return sqlite3_last_insert_rowid(db_); }
+
+void Database::open_checked(OpenMode mode) {
+  // Read-only probes first: nothing below may write to a file that turns out not to be ours.
+  std::int64_t app_id = 0, version = 0, objects = 0;
+  {
+    sqlite3_stmt* st = nullptr;
+    const char* probe =
+        "SELECT (SELECT application_id FROM pragma_application_id),"
+        " (SELECT user_version FROM pragma_user_version),"
+        " (SELECT count(*) FROM sqlite_schema)";
+    int rc = sqlite3_prepare_v2(db_, probe, -1, &st, nullptr);
+    if (rc == SQLITE_OK) rc = sqlite3_step(st);
+    if (rc == SQLITE_ROW) {
+      app_id = sqlite3_column_int64(st, 0);
+      version = sqlite3_column_int64(st, 1);
+      objects = sqlite3_column_int64(st, 2);
+    }
+    sqlite3_finalize(st);
+    if ((rc & 0xff) == SQLITE_NOTADB || (rc & 0xff) == SQLITE_CORRUPT)
+      usage_error("'{}' is not an SQLite database (or it is corrupt)", path_);
+    if (rc != SQLITE_ROW)
+      runtime_error("cannot read database '{}': {}", path_, sqlite3_errmsg(db_));
+  }
+  const auto latest = static_cast<std::int64_t>(detail::migrations().size());
+  const bool ours = app_id == kApplicationId;
+  if (!ours && !(app_id == 0 && objects == 0))
+    usage_error(
+        "'{}' is not a granular-networks database (application_id {:#x}, {} schema objects)", path_,
+        app_id, objects);
+  if (ours && version > latest)
+    usage_error(
+        "database '{}' has schema version {}, newer than this build supports ({}); "
+        "use a newer granular-networks",
+        path_, version, latest);
+  if (mode == OpenMode::ReadOnly) {
+    if (!ours) usage_error("database '{}' is empty", path_);
+    if (version < latest)
+      usage_error(
+          "database '{}' has the older schema version {}; open it once read-write to migrate",
+          path_, version);
+    exec("PRAGMA foreign_keys = ON");
+    return;
+  }
+  exec("PRAGMA journal_mode = WAL");
+  exec("PRAGMA synchronous = FULL");
+  exec("PRAGMA foreign_keys = ON");
+  if (ours && version == latest) return;
+
+  // Create or migrate under the write lock; re-read the version inside the transaction in
+  // case another process did it first.
+  Transaction tx(*this);
+  std::int64_t current = 0;
+  {
+    Statement st(*this,
+                 "SELECT (SELECT application_id FROM pragma_application_id), "
+                 "(SELECT user_version FROM pragma_user_version)");
+    st.step();
+    current = st.column_int(0) == kApplicationId ? st.column_int(1) : 0;
+  }
+  for (auto v = current; v < latest; ++v) exec(detail::migrations()[static_cast<std::size_t>(v)]);
+  exec(fmt::format("PRAGMA application_id = {}", kApplicationId));
+  exec(fmt::format("PRAGMA user_version = {}", latest));
+  tx.commit();
+}
+
+Statement::Statement(Database& db, std::string_view sql) : db_(db) {
+  db_.check(
+      sqlite3_prepare_v2(db.handle(), sql.data(), static_cast<int>(sql.size()), &stmt_, nullptr),
+      fmt::format("prepare '{}'", sql));
+}
+
+Statement::~Statement() { sqlite3_finalize(stmt_); }
+
+Statement& Statement::bind(int index, std::int64_t value) {
+  db_.check(sqlite3_bind_int64(stmt_, index, value), "bind");
+  return *this;
+}
+Statement& Statement::bind(int index, double value) {
+  db_.check(sqlite3_bind_double(stmt_, index, value), "bind");
+  return *this;
+}
+Statement& Statement::bind(int index, std::string_view value) {
+  db_.check(sqlite3_bind_text(stmt_, index, value.data(), static_cast<int>(value.size()),
+                              SQLITE_TRANSIENT),
+            "bind");
+  return *this;
+}
+Statement& Statement::bind(int index, std::nullopt_t) {
+  db_.check(sqlite3_bind_null(stmt_, index), "bind");
+  return *this;
+}
+Statement& Statement::bind(int index, const std::optional<double>& value) {
+  return value ? bind(index, *value) : bind(index, std::nullopt);
+}
+
+bool Statement::step() {
+  const int rc = sqlite3_step(stmt_);
+  if (rc == SQLITE_ROW) return true;
+  if (rc == SQLITE_DONE) return false;
+  db_.check(rc, fmt::format("step '{}'", sqlite3_sql(stmt_)));
+  return false;
+}
+
+void Statement::run() {
+  while (step()) {
+  }
+  reset();
+}
+
+void Statement::reset() {
+  sqlite3_reset(stmt_);
+  sqlite3_clear_bindings(stmt_);
+}
+
+std::int64_t Statement::column_int(int index) const { return sqlite3_column_int64(stmt_, index); }
+double Statement::column_double(int index) const { return sqlite3_column_double(stmt_, index); }
+std::string Statement::column_text(int index) const {
+  const auto* text = sqlite3_column_text(stmt_, index);
+  return text ? std::string(reinterpret_cast<const char*>(text)) : std::string();
+}
+bool Statement::column_is_null(int index) const {
+  return sqlite3_column_type(stmt_, index) == SQLITE_NULL;
+}
+std::optional<double> Statement::column_optional_double(int index) const {
+  if (column_is_null(index)) return std::nullopt;
+  return column_double(index);
+}
+
+Transaction::Transaction(Database& db) : db_(db) { db_.exec("BEGIN IMMEDIATE"); }
+
+Transaction::~Transaction() {
+  if (!done_) sqlite3_exec(db_.handle(), "ROLLBACK", nullptr, nullptr, nullptr);
+}
+
+void Transaction::commit() {
+  db_.exec("COMMIT");
+  done_ = true;
+}
+
+}  // namespace gn::store

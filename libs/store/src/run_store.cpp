@@ -1,0 +1,147 @@
+// runs / run_params: create, find by parameters, claim after a crash, finish.
+#include "gn/store/run_store.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <random>
+
+#include "gn/core/error.hpp"
+
+namespace gn::store {
+
+std::string params_key(const Params& params) {
+  std::string key;
+  for (const auto& [name, value] : params) {
+    if (!key.empty()) key += ';';
+    key += name;
+    key += '=';
+    key += value;
+  }
+  return key;
+}
+
+std::string utc_now() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string make_uuid() {
+  std::random_device rd;
+  std::uint8_t b[16];
+  for (auto& byte : b) byte = static_cast<std::uint8_t>(rd() & 0xffu);
+  b[6] = static_cast<std::uint8_t>((b[6] & 0x0fu) | 0x40u);
+  b[8] = static_cast<std::uint8_t>((b[8] & 0x3fu) | 0x80u);
+  return fmt::format(
+      "{:02x}{:02x}{:02x}{:02x}-{:02x}{:02x}-{:02x}{:02x}-{:02x}{:02x}-"
+      "{:02x}{:02x}{:02x}{:02x}{:02x}{:02x}",
+      b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7], b[8], b[9], b[10], b[11], b[12], b[13], b[14],
+      b[15]);
+}
+
+std::string host_name() {
+  char buf[256] = {};
+  if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
+  return buf;
+}
+
+namespace {
+
+constexpr const char* kRunColumns =
+    "run_id, tool, uuid, seed, code_version, created_at, finished_at, status, params_key, host, "
+    "pid";
+
+RunRecord read_run(const Statement& st) {
+  RunRecord r;
+  r.run_id = st.column_int(0);
+  r.tool = st.column_text(1);
+  r.uuid = st.column_text(2);
+  r.seed = st.column_int(3);
+  r.code_version = st.column_text(4);
+  r.created_at = st.column_text(5);
+  if (!st.column_is_null(6)) r.finished_at = st.column_text(6);
+  r.status = st.column_text(7);
+  r.params_key = st.column_text(8);
+  r.host = st.column_text(9);
+  r.pid = st.column_int(10);
+  return r;
+}
+
+bool process_alive(std::int64_t pid) {
+  if (pid <= 0 || pid == getpid()) return false;
+  return kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
+
+}  // namespace
+
+std::int64_t RunStore::create(const std::string& tool, std::int64_t seed,
+                              const std::string& code_version, const Params& params) {
+  Transaction tx(db_);
+  Statement ins(db_,
+                "INSERT INTO runs (tool, uuid, seed, code_version, created_at, status, params_key,"
+                " host, pid) VALUES (?, ?, ?, ?, ?, 'running', ?, ?, ?)");
+  ins.bind(1, tool).bind(2, make_uuid()).bind(3, seed).bind(4, code_version).bind(5, utc_now());
+  ins.bind(6, params_key(params)).bind(7, host_name()).bind(8, static_cast<std::int64_t>(getpid()));
+  ins.run();
+  const std::int64_t id = db_.last_insert_rowid();
+  Statement par(db_, "INSERT INTO run_params (run_id, name, value) VALUES (?, ?, ?)");
+  for (const auto& [name, value] : params) {
+    par.bind(1, id).bind(2, name).bind(3, value);
+    par.run();
+  }
+  tx.commit();
+  return id;
+}
+
+std::optional<RunRecord> RunStore::find(const std::string& tool, const Params& params) {
+  Statement st(db_, fmt::format("SELECT {} FROM runs WHERE tool = ? AND params_key = ? "
+                                "ORDER BY run_id DESC LIMIT 1",
+                                kRunColumns));
+  st.bind(1, tool).bind(2, params_key(params));
+  if (!st.step()) return std::nullopt;
+  return read_run(st);
+}
+
+std::optional<RunRecord> RunStore::get(std::int64_t run_id) {
+  Statement st(db_, fmt::format("SELECT {} FROM runs WHERE run_id = ?", kRunColumns));
+  st.bind(1, run_id);
+  if (!st.step()) return std::nullopt;
+  return read_run(st);
+}
+
+Params RunStore::params(std::int64_t run_id) {
+  Statement st(db_, "SELECT name, value FROM run_params WHERE run_id = ?");
+  st.bind(1, run_id);
+  Params out;
+  while (st.step()) out[st.column_text(0)] = st.column_text(1);
+  return out;
+}
+
+void RunStore::claim(std::int64_t run_id) {
+  Transaction tx(db_);
+  const auto run = get(run_id);
+  if (!run) usage_error("database '{}' has no run {}", db_.path(), run_id);
+  if (run->host == host_name() && process_alive(run->pid))
+    runtime_error("run {} in '{}' is still being written by process {} on this host", run_id,
+                  db_.path(), run->pid);
+  Statement up(db_, "UPDATE runs SET host = ?, pid = ? WHERE run_id = ?");
+  up.bind(1, host_name()).bind(2, static_cast<std::int64_t>(getpid())).bind(3, run_id);
+  up.run();
+  tx.commit();
+}
+
+void RunStore::mark_finished(std::int64_t run_id) {
+  Statement up(db_, "UPDATE runs SET status = 'finished', finished_at = ? WHERE run_id = ?");
+  up.bind(1, utc_now()).bind(2, run_id);
+  up.run();
+}
+
+}  // namespace gn::store

@@ -1,0 +1,21 @@
+# Tests mirror libs/: tests/<lib>/<component>_test.cpp, each registered with gn_add_test.
+include(GoogleTest)
+
+# gn_add_test(NAME SOURCES ... LIBS ...): one GoogleTest executable, its cases discovered by CTest.
+function(gn_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main
+    gn_determinism gn_warnings gn_sanitizers)
+  target_compile_definitions(${name} PRIVATE
+    GN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    GN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    GN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+foreach(dir core dem store network apps)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
