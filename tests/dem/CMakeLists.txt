@@ -1,0 +1,4 @@
+gn_add_test(dem_test
+  SOURCES
+    contact_law_test.cpp
+  LIBS gn::dem)
