@@ -1,4 +1,5 @@
 gn_add_test(dem_test
   SOURCES
     contact_law_test.cpp
+    restitution_test.cpp
   LIBS gn::dem)
