@@ -1,0 +1,113 @@
+// Speed of the simulator on the paper's bed (issue 2, "Speed"): particle-steps per second.
+//
+//   BM_TapCycle512  one full Gamma = 4 tap (half-sine box motion) and relaxation to equilibrium
+//                   with the default detector, from the settled 512-grain deposit; what tapsim
+//                   does once per snapshot. bench/compare-lammps times LAMMPS on the same work.
+//   BM_Step512      the settled bed stepped at rest: the bare cost of World::step.
+//
+// items_per_second = particle-steps per second (steps * 512); ns_per_particle_step is its
+// inverse in ns (wall clock, measured around the timed work only). Both use wall-clock time
+// (UseRealTime). The bed is settled once per process
+// (settled_bed(), a few seconds, not timed); each TapCycle iteration taps a fresh copy of it, so
+// every iteration does bit-identical work.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdint>
+
+#include "gn/dem/equilibrium.hpp"
+#include "gn/dem/tap_protocol.hpp"
+#include "gn/dem/world.hpp"
+#include "settled_bed.hpp"
+
+namespace {
+
+using gn::bench::settled_bed;
+namespace dem = gn::dem;
+
+using Clock = std::chrono::steady_clock;
+
+/// Wall-clock nanoseconds between two instants.
+double ns_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::nano>(b - a).count();
+}
+
+/// Steps of the tap during which the box moves: k = 1, 2, ... while k dt < 1/(2 nu), as in
+/// dem::tap (3183 for the paper's nu and dt).
+std::uint64_t motion_steps(const dem::TapParams& tap, double dt) {
+  const double duration = 0.5 / tap.nu;
+  std::uint64_t k = 1;
+  while (static_cast<double>(k) * dt < duration) ++k;
+  return k - 1;
+}
+
+void BM_TapCycle512(benchmark::State& state) {
+  const dem::World& bed = settled_bed();
+  const auto n = static_cast<double>(bed.particles().size());
+  dem::TapParams tap;
+  tap.gamma = 4.0;
+  const dem::EquilibriumParams eq{};  // the detector defaults, as tapsim uses them
+
+  std::uint64_t steps = 0;
+  std::uint64_t rebuilds = 0;
+  double relax_time = 0.0;
+  double capped = 0.0;
+  double contacts = 0.0;
+  double elapsed_ns = 0.0;  // the timed part only, measured here for ns_per_particle_step
+  for (auto _ : state) {
+    state.PauseTiming();
+    dem::World world = bed;
+    dem::EquilibriumDetector detector(eq);
+    const std::uint64_t rebuilds0 = world.rebuilds();
+    state.ResumeTiming();
+
+    const auto t0 = Clock::now();
+    const dem::RelaxResult r = dem::tap(world, tap, detector);
+    benchmark::DoNotOptimize(world.particles().x.data());
+    const auto t1 = Clock::now();
+
+    state.PauseTiming();
+    elapsed_ns += ns_between(t0, t1);
+    steps += r.steps;
+    rebuilds += world.rebuilds() - rebuilds0;
+    relax_time += r.relax_time;
+    capped += r.capped ? 1.0 : 0.0;
+    contacts += static_cast<double>(world.contacts().size());
+    state.ResumeTiming();
+  }
+  const double particle_steps = static_cast<double>(steps) * n;
+  state.SetItemsProcessed(static_cast<std::int64_t>(particle_steps));
+  state.counters["ns_per_particle_step"] = elapsed_ns / particle_steps;
+  // Per tap (averaged over iterations; identical in every iteration).
+  const auto avg = benchmark::Counter::kAvgIterations;
+  state.counters["tap_steps"] = benchmark::Counter(static_cast<double>(steps), avg);
+  state.counters["motion_steps"] =
+      static_cast<double>(motion_steps(tap, bed.config().dt));
+  state.counters["relax_time"] = benchmark::Counter(relax_time, avg);
+  state.counters["rebuilds"] = benchmark::Counter(static_cast<double>(rebuilds), avg);
+  state.counters["contacts"] = benchmark::Counter(contacts, avg);
+  state.counters["capped"] = benchmark::Counter(capped, avg);
+}
+// One tap is ~1e5 steps (about a second or more): three iterations, reported in ms.
+BENCHMARK(BM_TapCycle512)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+void BM_Step512(benchmark::State& state) {
+  dem::World world = settled_bed();
+  const auto n = static_cast<double>(world.particles().size());
+  const auto steps_per_iteration = static_cast<std::uint64_t>(state.range(0));
+  const dem::BoxState rest{};
+  double elapsed_ns = 0.0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    for (std::uint64_t s = 0; s < steps_per_iteration; ++s) world.step(rest);
+    benchmark::DoNotOptimize(world.particles().x.data());
+    elapsed_ns += ns_between(t0, Clock::now());
+  }
+  const double particle_steps =
+      static_cast<double>(state.iterations()) * static_cast<double>(steps_per_iteration) * n;
+  state.SetItemsProcessed(static_cast<std::int64_t>(particle_steps));
+  state.counters["ns_per_particle_step"] = elapsed_ns / particle_steps;
+}
+BENCHMARK(BM_Step512)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+
+}  // namespace
