@@ -2,4 +2,5 @@ gn_add_test(dem_test
   SOURCES
     contact_law_test.cpp
     restitution_test.cpp
+    floor_test.cpp
   LIBS gn::dem)

@@ -49,37 +49,16 @@ Oscillator clipped_oscillator(double m_eff, const ContactParams& p) {
   return o;
 }
 
-// An independent check of the closed form: RK4 of m_eff x'' = -max(0, kn x + gamma_n x') from
-// x = 0, x' = 1 until x < 0, with h = 1e-7 (1e5 steps per collision).
-struct Rk4Result {
-  double e, duration;
-};
-Rk4Result integrate_oscillator(double m_eff, const ContactParams& p) {
-  const double h = 1e-7;
-  const auto acc = [&](double x, double v) {
-    return -std::fmax(0.0, p.kn * x + p.gamma_n * v) / m_eff;
-  };
-  double x = 0.0, v = 1.0, t = 0.0;
-  do {
-    const double k1x = v, k1v = acc(x, v);
-    const double k2x = v + 0.5 * h * k1v, k2v = acc(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
-    const double k3x = v + 0.5 * h * k2v, k3v = acc(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
-    const double k4x = v + h * k3v, k4v = acc(x + h * k3x, v + h * k3v);
-    x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
-    v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
-    t += h;
-  } while (x > 0.0);
-  return {-v, t};
-}
-
+// An independent check of the closed form: RK4 of the clipped oscillator (test_support.hpp) with
+// h = 1e-7 (1e5 steps per collision) and no gravity.
 TEST(Restitution, ClosedFormAgreesWithDirectIntegrationOfTheClippedOscillator) {
   const ContactParams p;
   for (const double m_eff : {0.5 * kM, kM}) {
     const Oscillator o = clipped_oscillator(m_eff, p);
-    const Rk4Result r = integrate_oscillator(m_eff, p);
+    const test::OscillatorRun r = test::integrate_clipped_oscillator(m_eff, p, 1.0, 0.0);
     // RK4 with h = 1e-7 = 3e-5 / w_d: the kink of the clipped force at t* limits it to O(h)
     // locally there, i.e. ~ (w_d h) ~ 3e-5 relative at worst; duration is resolved to h.
-    EXPECT_NEAR(r.e, o.e, 1e-4 * o.e) << "m_eff = " << m_eff;
+    EXPECT_NEAR(r.v_out, o.e, 1e-4 * o.e) << "m_eff = " << m_eff;
     EXPECT_NEAR(r.duration, o.duration, 2e-7) << "m_eff = " << m_eff;
   }
   // Paper values, worked by hand as a sanity check of the formula: grain-grain beta = 300,
