@@ -3,4 +3,5 @@ gn_add_test(dem_test
     contact_law_test.cpp
     restitution_test.cpp
     floor_test.cpp
+    friction_test.cpp
   LIBS gn::dem)
