@@ -6,4 +6,11 @@ gn_add_test(network_test
     shortest_paths_test.cpp
     bridges_test.cpp
     planar_faces_test.cpp
+    polygon_census_test.cpp
+    force_networks_test.cpp
+    force_histogram_test.cpp
+    force_moment_test.cpp
+    csv_packing_test.cpp
+    json_report_test.cpp
+    snapshot_analysis_test.cpp
   LIBS gn::network)

@@ -5,10 +5,59 @@
 #include "gn/network/components.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <vector>
 
 namespace gn::network {
+
+namespace {
+
+// All nodes with an edge, ordered so that each run of `batch` consecutive nodes is a compact patch of the
+// graph: a breadth-first ball grown from the first unassigned node (in breadth-first order) over
+// the unassigned nodes. The closer a batch's sources are to each other, the fewer BFS levels each
+// node stays in the frontier. (Plain breadth-first order was rejected: a stretch of one BFS layer
+// can span the whole width of a tortuous sparse network, and the batch search then costs twice
+// as much.)
+std::vector<int> compact_batches(const Graph& g, int batch) {
+  const int n = g.n_nodes();
+  const auto off = g.offsets();
+  const auto nb = g.neighbours();
+  Components comp(g);
+  comp.run();
+  std::vector<std::uint8_t> taken(static_cast<std::size_t>(n), 0);
+  std::vector<int> out;
+  out.reserve(static_cast<std::size_t>(n));
+  for (const int seed : comp.bfs_order()) {
+    if (taken[seed] != 0 || off[seed] == off[seed + 1]) continue;  // isolated: no pairs
+    // A ball may stop short of `batch` nodes (its region is used up); the next ball then
+    // continues in the same batch, so batches stay full.
+    const std::size_t head = out.size();
+    const std::size_t room = static_cast<std::size_t>(batch) - head % static_cast<std::size_t>(batch);
+    out.push_back(seed);
+    taken[seed] = 1;
+    for (std::size_t q = head; q < out.size() && out.size() - head < room; ++q) {
+      const int v = out[q];
+      for (int h = off[v]; h < off[v + 1] && out.size() - head < room; ++h) {
+        const int w = nb[h];
+        if (taken[w] == 0) {
+          taken[w] = 1;
+          out.push_back(w);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// Population count without a library call: the default x86-64 target has no POPCNT
+// instruction and std::popcount then calls libgcc (SWAR, Hacker's Delight 5-1).
+inline std::uint64_t popcount64(std::uint64_t x) {
+  x = x - ((x >> 1U) & 0x5555555555555555ULL);
+  x = (x & 0x3333333333333333ULL) + ((x >> 2U) & 0x3333333333333333ULL);
+  x = (x + (x >> 4U)) & 0x0F0F0F0F0F0F0F0FULL;
+  return (x * 0x0101010101010101ULL) >> 56U;
+}
+
+}  // namespace
 
 void AllPairsShortestPaths::run() {
   stats_ = {};
@@ -24,57 +73,67 @@ void AllPairsShortestPaths::run_bit_parallel() {
   const int n = graph_.n_nodes();
   const auto off = graph_.offsets();
   const auto nb = graph_.neighbours();
-  // Sources in breadth-first order, so that a batch is a compact patch of the packing.
-  Components comp(graph_);
-  comp.run();
-  const std::vector<int>& order = comp.bfs_order();
+  const std::vector<int> order = compact_batches(graph_, kBatch);
+  const int n_sources = static_cast<int>(order.size());
 
+  // seen[v]: sources that have reached v; frontier[v]: sources that reached v at the last level
+  // (read only for nodes in `active`); next[v]: union of the neighbours' frontiers (kept zero
+  // between levels). The loops have no data-dependent branches: a touched node is appended
+  // unconditionally and the count advanced by a 0/1 value, which matters because the branch
+  // "is this neighbour new?" is unpredictable and dominated the run time.
   std::vector<std::uint64_t> seen(static_cast<std::size_t>(n), 0);
   std::vector<std::uint64_t> frontier(static_cast<std::size_t>(n), 0);
   std::vector<std::uint64_t> next(static_cast<std::size_t>(n), 0);
-  std::vector<int> active;
-  std::vector<int> touched;
-  active.reserve(static_cast<std::size_t>(n));
-  touched.reserve(static_cast<std::size_t>(n));
+  std::vector<int> active(static_cast<std::size_t>(n) + 1);
+  std::vector<int> touched(static_cast<std::size_t>(n) + 1);
+  std::vector<int> reached(static_cast<std::size_t>(n) + 1);  // nodes with seen != 0
   std::uint64_t ordered_sum = 0;
   std::uint64_t ordered_pairs = 0;
   int diameter = 0;
 
-  for (int start = 0; start < n; start += kBatch) {
-    std::fill(seen.begin(), seen.end(), 0);
-    active.clear();
-    const int batch = std::min(kBatch, n - start);
+  for (int start = 0; start < n_sources; start += kBatch) {
+    const int batch = std::min(kBatch, n_sources - start);
+    std::size_t n_active = 0;
+    std::size_t n_reached = 0;
     for (int k = 0; k < batch; ++k) {
-      const int s = order[start + k];
+      const int s = order[static_cast<std::size_t>(start + k)];
       seen[s] = frontier[s] = std::uint64_t{1} << k;
-      active.push_back(s);
+      active[n_active++] = s;
+      reached[n_reached++] = s;
     }
-    for (std::uint64_t level = 1; !active.empty(); ++level) {
-      touched.clear();
-      for (const int v : active) {
+    for (std::uint64_t level = 1; n_active > 0; ++level) {
+      // Push: every neighbour of the frontier gets the frontier's sources.
+      std::size_t n_touched = 0;
+      for (std::size_t a = 0; a < n_active; ++a) {
+        const int v = active[a];
         const std::uint64_t f = frontier[v];
         for (int h = off[v]; h < off[v + 1]; ++h) {
           const int w = nb[h];
-          const std::uint64_t add = f & ~seen[w];
-          if (add != 0) {
-            if (next[w] == 0) touched.push_back(w);
-            next[w] |= add;
-          }
+          touched[n_touched] = w;
+          n_touched += next[w] == 0 ? 1U : 0U;  // f != 0, so w is listed once
+          next[w] |= f;
         }
       }
-      for (const int v : active) frontier[v] = 0;
-      for (const int w : touched) {
-        const std::uint64_t fresh = next[w];
+      // Settle: the sources not seen before reach w at this level.
+      std::uint64_t count = 0;
+      n_active = 0;
+      for (std::size_t t = 0; t < n_touched; ++t) {
+        const int w = touched[t];
+        const std::uint64_t fresh = next[w] & ~seen[w];
+        reached[n_reached] = w;
+        n_reached += seen[w] == 0 && fresh != 0 ? 1U : 0U;
         next[w] = 0;
         seen[w] |= fresh;
         frontier[w] = fresh;
-        const auto count = static_cast<std::uint64_t>(std::popcount(fresh));
-        ordered_sum += level * count;
-        ordered_pairs += count;
+        active[n_active] = w;
+        n_active += fresh != 0 ? 1U : 0U;
+        count += popcount64(fresh);
       }
-      if (!touched.empty()) diameter = std::max(diameter, static_cast<int>(level));
-      active.swap(touched);
+      ordered_sum += level * count;
+      ordered_pairs += count;
+      if (count > 0) diameter = std::max(diameter, static_cast<int>(level));
     }
+    for (std::size_t k = 0; k < n_reached; ++k) seen[reached[k]] = 0;
   }
   // Every unordered pair was reached once from each end.
   GN_ASSERT(ordered_sum % 2 == 0 && ordered_pairs % 2 == 0);
