@@ -4,4 +4,5 @@ gn_add_test(dem_test
     restitution_test.cpp
     floor_test.cpp
     friction_test.cpp
+    cell_list_test.cpp
   LIBS gn::dem)
