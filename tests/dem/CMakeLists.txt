@@ -5,4 +5,5 @@ gn_add_test(dem_test
     floor_test.cpp
     friction_test.cpp
     cell_list_test.cpp
+    packing_fraction_test.cpp
   LIBS gn::dem)
