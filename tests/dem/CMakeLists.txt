@@ -6,4 +6,5 @@ gn_add_test(dem_test
     friction_test.cpp
     cell_list_test.cpp
     packing_fraction_test.cpp
+    tap_protocol_test.cpp
   LIBS gn::dem)
