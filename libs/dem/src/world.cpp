@@ -16,6 +16,7 @@ constexpr int kFloor = 0, kLeft = 1, kRight = 2;
 World::World(const WorldConfig& config, Particles particles, BoxState box, bool forces_valid)
     : config_(config), law_{config.contact}, p_(std::move(particles)), box_(box) {
   walls_.assign(3 * p_.size(), WallSpring{});
+  wall_touching_.assign(p_.size(), 0);
   rebuild_pairs();
   if (!forces_valid) compute_forces();
 }
@@ -45,54 +46,63 @@ void World::rebuild_pairs() {
   ++rebuilds_;
 }
 
-bool World::needs_rebuild() const {
-  const double half_skin2 = 0.25 * config_.skin * config_.skin;
-  for (std::size_t k = 0; k < p_.size(); ++k) {
-    const double dx = p_.x[k] - x_ref_[k], dy = p_.y[k] - y_ref_[k];
-    if (dx * dx + dy * dy > half_skin2) return true;
-  }
-  return false;
-}
-
 void World::wall_forces(std::size_t k) {
+  // Floor at y = box.y (n = +y, t = -x), walls at x = 0 (n = +x, t = +y) and
+  // x = width (n = -x, t = -y); all move with the box velocity (0, box.v). Each branch is
+  // F = fn n + ft t written out for its n; torque on the grain -R ft.
   const double r = p_.r[k];
   const double dt = config_.dt;
-  // Floor at y = box.y (n = +y, t = -x), walls at x = 0 (n = +x, t = +y) and
-  // x = width (n = -x, t = -y); all move with the box velocity (0, box.v).
-  const double vy_rel = p_.vy[k] - box_.v;
-  const double overlap[3] = {r - (p_.y[k] - box_.y), r - p_.x[k], r - (config_.width - p_.x[k])};
-  const double vn[3] = {vy_rel, p_.vx[k], -p_.vx[k]};
-  const double vt_lin[3] = {-p_.vx[k], vy_rel, -vy_rel};
-  const double nx[3] = {0.0, 1.0, -1.0}, ny[3] = {1.0, 0.0, 0.0};
-  for (int w = kFloor; w <= kRight; ++w) {
-    WallSpring& s = walls_[3 * k + static_cast<std::size_t>(w)];
-    if (overlap[w] <= 0.0) {
-      s = WallSpring{};
-      continue;
-    }
-    const ContactKinematics kin{overlap[w], vn[w], vt_lin[w] - r * p_.omega[k]};
-    const ContactForce f = law_.evaluate(kin, dt, s.xi);
-    s.fn = f.fn;
-    s.ft = f.ft;
-    s.touching = true;
-    // F = fn n + ft t with t = (-n_y, n_x).
-    p_.fx[k] += f.fn * nx[w] - f.ft * ny[w];
-    p_.fy[k] += f.fn * ny[w] + f.ft * nx[w];
+  WallSpring* const s = &walls_[3 * k];
+  const double x = p_.x[k], y = p_.y[k];
+  const double spin = r * p_.omega[k];
+  const double floor_overlap = r - (y - box_.y);
+  if (floor_overlap > 0.0) {
+    const ContactForce f =
+        law_.evaluate({floor_overlap, p_.vy[k] - box_.v, -p_.vx[k] - spin}, dt, s[kFloor].xi);
+    s[kFloor] = {s[kFloor].xi, f.fn, f.ft, true};
+    p_.fx[k] -= f.ft;
+    p_.fy[k] += f.fn;
     p_.torque[k] -= r * f.ft;
+  } else if (s[kFloor].touching) {
+    s[kFloor] = WallSpring{};
   }
+  const double left_overlap = r - x;
+  if (left_overlap > 0.0) {
+    const ContactForce f =
+        law_.evaluate({left_overlap, p_.vx[k], (p_.vy[k] - box_.v) - spin}, dt, s[kLeft].xi);
+    s[kLeft] = {s[kLeft].xi, f.fn, f.ft, true};
+    p_.fx[k] += f.fn;
+    p_.fy[k] += f.ft;
+    p_.torque[k] -= r * f.ft;
+  } else if (s[kLeft].touching) {
+    s[kLeft] = WallSpring{};
+  }
+  const double right_overlap = r - (config_.width - x);
+  if (right_overlap > 0.0) {
+    const ContactForce f =
+        law_.evaluate({right_overlap, -p_.vx[k], -(p_.vy[k] - box_.v) - spin}, dt, s[kRight].xi);
+    s[kRight] = {s[kRight].xi, f.fn, f.ft, true};
+    p_.fx[k] -= f.fn;
+    p_.fy[k] -= f.ft;
+    p_.torque[k] -= r * f.ft;
+  } else if (s[kRight].touching) {
+    s[kRight] = WallSpring{};
+  }
+  wall_touching_[k] =
+      static_cast<std::uint8_t>(s[kFloor].touching | s[kLeft].touching | s[kRight].touching);
 }
 
 void World::pair_forces() {
   const double dt = config_.dt;
-  double* const fx = p_.fx.data();
-  double* const fy = p_.fy.data();
-  double* const tq = p_.torque.data();
-  const double* const x = p_.x.data();
-  const double* const y = p_.y.data();
-  const double* const vx = p_.vx.data();
-  const double* const vy = p_.vy.data();
-  const double* const w = p_.omega.data();
-  const double* const rad = p_.r.data();
+  double* __restrict const fx = p_.fx.data();
+  double* __restrict const fy = p_.fy.data();
+  double* __restrict const tq = p_.torque.data();
+  const double* __restrict const x = p_.x.data();
+  const double* __restrict const y = p_.y.data();
+  const double* __restrict const vx = p_.vx.data();
+  const double* __restrict const vy = p_.vy.data();
+  const double* __restrict const w = p_.omega.data();
+  const double* __restrict const rad = p_.r.data();
   for (Pair& c : pairs_) {
     const std::uint32_t i = c.i, j = c.j;
     const double dx = x[i] - x[j], dy = y[i] - y[j];
@@ -104,7 +114,8 @@ void World::pair_forces() {
     }
     if (d2 == 0.0) runtime_error("particles {} and {} have the same centre", i, j);
     const double d = std::sqrt(d2);
-    const double nx = dx / d, ny = dy / d;
+    const double inv_d = 1.0 / d;
+    const double nx = dx * inv_d, ny = dy * inv_d;
     const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
     const ContactKinematics kin{reach - d, dvx * nx + dvy * ny,
                                 -dvx * ny + dvy * nx - (rad[i] * w[i] + rad[j] * w[j])};
@@ -124,11 +135,23 @@ void World::pair_forces() {
 }
 
 void World::compute_forces() {
-  for (std::size_t k = 0; k < p_.size(); ++k) {
+  const std::size_t n = p_.size();
+  if (!weights_valid_) {
+    weight_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) weight_[k] = config_.gravity / p_.inv_mass[k];
+    weights_valid_ = true;
+  }
+  const double width = config_.width, floor_y = box_.y;
+  for (std::size_t k = 0; k < n; ++k) {
     p_.fx[k] = 0.0;
-    p_.fy[k] = -config_.gravity / p_.inv_mass[k];
+    p_.fy[k] = -weight_[k];
     p_.torque[k] = 0.0;
-    wall_forces(k);
+    // Most grains touch no wall: skip them with one predictable test.
+    const double r = p_.r[k], x = p_.x[k];
+    // (The same expressions as the overlaps in wall_forces, so no contact is ever skipped.)
+    const bool near_wall =
+        (r - (p_.y[k] - floor_y) > 0.0) | (r - x > 0.0) | (r - (width - x) > 0.0);
+    if (near_wall || wall_touching_[k]) wall_forces(k);
   }
   pair_forces();
 }
@@ -136,21 +159,40 @@ void World::compute_forces() {
 void World::step(const BoxState& box_next) {
   const double dt = config_.dt, half = 0.5 * config_.dt;
   const std::size_t n = p_.size();
+  double* __restrict const x = p_.x.data();
+  double* __restrict const y = p_.y.data();
+  double* __restrict const vx = p_.vx.data();
+  double* __restrict const vy = p_.vy.data();
+  double* __restrict const th = p_.theta.data();
+  double* __restrict const w = p_.omega.data();
+  const double* __restrict const fx = p_.fx.data();
+  const double* __restrict const fy = p_.fy.data();
+  const double* __restrict const tq = p_.torque.data();
+  const double* __restrict const im = p_.inv_mass.data();
+  const double* __restrict const ii = p_.inv_inertia.data();
+  const double* __restrict const xr = x_ref_.data();
+  const double* __restrict const yr = y_ref_.data();
+  // Rebuild the pair list once some grain has moved more than skin/2 since the last build:
+  // then no pair outside the list can have come into contact.
+  const double half_skin2 = 0.25 * config_.skin * config_.skin;
+  int moved_far = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    p_.vx[k] += half * p_.fx[k] * p_.inv_mass[k];
-    p_.vy[k] += half * p_.fy[k] * p_.inv_mass[k];
-    p_.omega[k] += half * p_.torque[k] * p_.inv_inertia[k];
-    p_.x[k] += dt * p_.vx[k];
-    p_.y[k] += dt * p_.vy[k];
-    p_.theta[k] += dt * p_.omega[k];
+    vx[k] += half * fx[k] * im[k];
+    vy[k] += half * fy[k] * im[k];
+    w[k] += half * tq[k] * ii[k];
+    x[k] += dt * vx[k];
+    y[k] += dt * vy[k];
+    th[k] += dt * w[k];
+    const double ddx = x[k] - xr[k], ddy = y[k] - yr[k];
+    moved_far |= static_cast<int>(ddx * ddx + ddy * ddy > half_skin2);
   }
   box_ = box_next;
-  if (needs_rebuild()) rebuild_pairs();
+  if (moved_far) rebuild_pairs();
   compute_forces();
   for (std::size_t k = 0; k < n; ++k) {
-    p_.vx[k] += half * p_.fx[k] * p_.inv_mass[k];
-    p_.vy[k] += half * p_.fy[k] * p_.inv_mass[k];
-    p_.omega[k] += half * p_.torque[k] * p_.inv_inertia[k];
+    vx[k] += half * fx[k] * im[k];
+    vy[k] += half * fy[k] * im[k];
+    w[k] += half * tq[k] * ii[k];
   }
   ++steps_;
 }
@@ -203,6 +245,7 @@ void World::restore_springs(const std::vector<ContactRecord>& stored) {
         runtime_error("stored contact ({}, {}) names no grain or wall", s.i, s.j);
       walls_[3 * static_cast<std::size_t>(s.i) + static_cast<std::size_t>(w)] =
           WallSpring{s.xi, s.fn, s.ft, true};
+      wall_touching_[static_cast<std::size_t>(s.i)] = 1;
       continue;
     }
     const auto key = IndexPair(static_cast<std::uint32_t>(s.i), static_cast<std::uint32_t>(s.j));

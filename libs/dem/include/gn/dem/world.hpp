@@ -59,7 +59,12 @@ class World {
   void step(const BoxState& box_next);
 
   [[nodiscard]] const Particles& particles() const { return p_; }
-  [[nodiscard]] Particles& mutable_particles() { return p_; }
+  /// Write access to the state between steps (tests, restoring). Masses may change too:
+  /// the cached weights are refreshed before the next force evaluation.
+  [[nodiscard]] Particles& mutable_particles() {
+    weights_valid_ = false;
+    return p_;
+  }
   [[nodiscard]] const WorldConfig& config() const { return config_; }
   [[nodiscard]] const BoxState& box() const { return box_; }
   [[nodiscard]] std::uint64_t steps() const { return steps_; }
@@ -94,7 +99,6 @@ class World {
   void compute_forces();  ///< gravity + walls + pairs, with the current positions/velocities
   void wall_forces(std::size_t k);
   void pair_forces();
-  [[nodiscard]] bool needs_rebuild() const;
 
   WorldConfig config_;
   ContactLaw law_;
@@ -102,8 +106,11 @@ class World {
   BoxState box_;
   std::uint64_t steps_ = 0;
   std::uint64_t rebuilds_ = 0;
-  std::vector<Pair> pairs_;
-  std::vector<WallSpring> walls_;      ///< 3 per grain: floor, left, right
+  std::vector<Pair> pairs_;                  ///< sorted by (i, j)
+  std::vector<WallSpring> walls_;            ///< 3 per grain: floor, left, right
+  std::vector<std::uint8_t> wall_touching_;  ///< per grain: any wall spring live (fast skip)
+  std::vector<double> weight_;               ///< m g per grain
+  bool weights_valid_ = false;
   std::vector<double> x_ref_, y_ref_;  ///< positions at the last rebuild
 };
 
