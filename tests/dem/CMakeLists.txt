@@ -7,4 +7,5 @@ gn_add_test(dem_test
     cell_list_test.cpp
     packing_fraction_test.cpp
     tap_protocol_test.cpp
+    equilibrium_test.cpp
   LIBS gn::dem)
