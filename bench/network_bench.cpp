@@ -17,7 +17,8 @@ using gn::network::Packing;
 
 // A dense disordered bed like a tapped snapshot: a triangular lattice 13 grains wide, 40 rows
 // (512 grains), each centre jittered by up to +-0.06 d; a contact for every pair closer than
-// 1.02 d (about two thirds of the lattice bonds, <k> near 4), F_n exponential with mean 1, F_t uniform in
+// 1.02 d (about two thirds of the lattice bonds, <k> near 4), F_n exponential with mean 1, F_t
+// uniform in
 // +-0.3 F_n. Bonds join lattice neighbours only, so the drawing is planar.
 Packing synthetic_bed(std::uint64_t seed) {
   constexpr int kWidth = 13;

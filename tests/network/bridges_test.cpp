@@ -32,8 +32,8 @@ TEST(Bridges, PathIsAllBridgesCycleHasNone) {
 
 TEST(Bridges, BridgeBetweenTwoLoopsAndDanglingChain) {
   // Square 0-3, square 4-7, edge 2-4 joins them (bridge), chain 7-8-9 dangles (2 bridges).
-  std::vector<Vec2> pts = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {3, 1}, {4, 1},
-                           {4, 2}, {3, 2}, {3, 3}, {3, 4}};
+  std::vector<Vec2> pts = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {3, 1},
+                           {4, 1}, {4, 2}, {3, 2}, {3, 3}, {3, 4}};
   std::vector<std::pair<int, int>> e = cycle_edges(0, 4);
   for (const auto& [u, v] : cycle_edges(0, 4)) e.emplace_back(u + 4, v + 4);
   e.emplace_back(2, 4);  // edge 8

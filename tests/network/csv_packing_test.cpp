@@ -32,8 +32,9 @@ const std::string kDisks = "id,x,y,r\n5,0,0,0.5\n7,1,0,0.5\n9,2,0,0.5\n";
 TEST(CsvPacking, ReadsTheHexagonFile) {
   // Wheel of 7 disks: 12 distinct pairs, one listed twice ((10,16) and (16,10): merged, F_n
   // kept at the larger 2.0), one wall contact.
-  const CsvPacking p = read_packing_csv_files(GN_SOURCE_DIR "/tests/data/network/hexagon_disks.csv",
-                                              GN_SOURCE_DIR "/tests/data/network/hexagon_contacts.csv");
+  const CsvPacking p =
+      read_packing_csv_files(GN_SOURCE_DIR "/tests/data/network/hexagon_disks.csv",
+                             GN_SOURCE_DIR "/tests/data/network/hexagon_contacts.csv");
   EXPECT_EQ(p.packing.size(), 7);
   EXPECT_EQ(p.ids[6], 16);
   EXPECT_EQ(p.merged_duplicates, 1U);
@@ -44,8 +45,8 @@ TEST(CsvPacking, ReadsTheHexagonFile) {
 }
 
 TEST(CsvPacking, ColumnsByNameOptionalFtBlankLinesAndCr) {
-  const CsvPacking p = read("r, y ,id,x,extra\r\n0.5,0,5,0,a\r\n\r\n0.5,0,7,1,b\r\n",
-                            "fn,j,i\n2.5,7,5\n");
+  const CsvPacking p =
+      read("r, y ,id,x,extra\r\n0.5,0,5,0,a\r\n\r\n0.5,0,7,1,b\r\n", "fn,j,i\n2.5,7,5\n");
   ASSERT_EQ(p.packing.size(), 2);
   EXPECT_EQ(p.packing.x[1], 1.0);
   ASSERT_EQ(p.packing.contacts.size(), 1U);
@@ -69,7 +70,8 @@ TEST(CsvPacking, ErrorsNameFileAndLine) {
   EXPECT_EQ(error_of("", "i,j,fn\n"), "d.csv: empty file, expected a header line");
   EXPECT_EQ(error_of(kDisks, "i,j,fn\n5,7,1\n5,8,1\n"),
             "c.csv:3: contact refers to unknown disk id j = 8");
-  EXPECT_EQ(error_of(kDisks, "i,j,fn\n4,7,1\n"), "c.csv:2: contact refers to unknown disk id i = 4");
+  EXPECT_EQ(error_of(kDisks, "i,j,fn\n4,7,1\n"),
+            "c.csv:2: contact refers to unknown disk id i = 4");
   EXPECT_EQ(error_of("id,x,y,r\n1,0,zero,0.5\n", "i,j,fn\n"),
             "d.csv:2: y 'zero' is not a finite number");
   EXPECT_EQ(error_of("id,x,y,r\n1,0,0,nan\n", "i,j,fn\n"),

@@ -34,8 +34,8 @@ TEST(FstarSpec, RangesAndLists) {
 }
 
 TEST(FstarSpec, BadSpecsAreUsageErrors) {
-  for (const char* bad : {"", "a", "0:1", "0:1:0", "1:0:0.1", "-1", "0,,1", "0:1:-0.1", "nan",
-                          "1:2:3:4"}) {
+  for (const char* bad :
+       {"", "a", "0:1", "0:1:0", "1:0:0.1", "-1", "0,,1", "0:1:-0.1", "nan", "1:2:3:4"}) {
     EXPECT_THROW(parse_fstar_spec(bad), UsageError) << bad;
   }
 }
@@ -43,8 +43,8 @@ TEST(FstarSpec, BadSpecsAreUsageErrors) {
 TEST(ForceNetworks, ThresholdIsStrict) {
   // Path 0-1-2-3 with F_n 1, 2, 3: <F_n> = 2. At f* = 1 the threshold is exactly 2, so the edge
   // with F_n = 2 is dropped: only 2-3 remains. At f* = 0.5 (threshold 1) edges 1-2, 2-3 remain.
-  const Graph g = graph_of({{0, 0}, {1, 0}, {2, 0}, {3, 0}}, {{0, 1}, {1, 2}, {2, 3}},
-                           {1.0, 2.0, 3.0});
+  const Graph g =
+      graph_of({{0, 0}, {1, 0}, {2, 0}, {3, 0}}, {{0, 1}, {1, 2}, {2, 3}}, {1.0, 2.0, 3.0});
   ASSERT_EQ(mean_normal_force(g), 2.0);
   const ForceNetworkRow r1 = analyze_force_network(g, 1.0, 2.0);
   EXPECT_EQ(r1.threshold, 2.0);

@@ -36,8 +36,8 @@ TEST(Graph, CsrOfSquareGridHasOneHalfEdgePerEndpointAndConsistentTwins) {
 
 TEST(Graph, HalfEdgesAreSortedCounterClockwiseByAngle) {
   // Centre 0 with neighbours at angles 90, -90, 180, 0 degrees (listed out of order).
-  const Graph g = graph_of({{0, 0}, {0, 1}, {0, -1}, {-1, 0}, {1, 0}},
-                           {{0, 1}, {0, 2}, {0, 3}, {0, 4}});
+  const Graph g =
+      graph_of({{0, 0}, {0, 1}, {0, -1}, {-1, 0}, {1, 0}}, {{0, 1}, {0, 2}, {0, 3}, {0, 4}});
   // atan2 order: -90 (node 2), 0 (node 4), 90 (node 1), 180 (node 3).
   ASSERT_EQ(g.degree(0), 4);
   EXPECT_EQ(g.neighbour(0), 2);
@@ -103,12 +103,9 @@ TEST(Graph, DuplicateAndSelfContactsAreRejected) {
 
 TEST(Graph, CanonicalizeKeepsTheLargestForceAndDistinctWalls) {
   Packing p = packing_of({{0, 0}, {1, 0}}, 0.5, 1.01);
-  p.contacts = {{0, 1, 2.0, 0.5, std::nullopt},
-                {1, 0, 3.0, 0.25, std::nullopt},
-                {0, 1, 1.0, 0.0, std::nullopt},
-                {0, -1, 1.0, 0.0, std::nullopt},
-                {0, -2, 1.5, 0.0, std::nullopt},
-                {0, -1, 0.5, 0.0, std::nullopt}};
+  p.contacts = {{0, 1, 2.0, 0.5, std::nullopt},  {1, 0, 3.0, 0.25, std::nullopt},
+                {0, 1, 1.0, 0.0, std::nullopt},  {0, -1, 1.0, 0.0, std::nullopt},
+                {0, -2, 1.5, 0.0, std::nullopt}, {0, -1, 0.5, 0.0, std::nullopt}};
   EXPECT_EQ(canonicalize_contacts(p), 3U);
   ASSERT_EQ(p.contacts.size(), 3U);
   // The pair keeps the record with F_n = 3 (not the sum 6), with its own F_t.

@@ -14,8 +14,9 @@ TEST(JsonReport, WheelReportIsExact) {
   // <F_n> = (6*1 + 3*2 + 3*3)/12 = 1.75 (rim 1, spokes 2 and 3; the duplicate spoke keeps 2).
   // f* = 1: threshold 1.75 keeps the 6 spokes (a star: 6 pairs at 1, 15 at 2: sum 36).
   // f* = 1.2: threshold 2.1 keeps the 3 spokes at 3 (a star of 4 nodes: sum 3 + 3*2 = 9 over 6).
-  const CsvPacking p = read_packing_csv_files(GN_SOURCE_DIR "/tests/data/network/hexagon_disks.csv",
-                                              GN_SOURCE_DIR "/tests/data/network/hexagon_contacts.csv");
+  const CsvPacking p =
+      read_packing_csv_files(GN_SOURCE_DIR "/tests/data/network/hexagon_disks.csv",
+                             GN_SOURCE_DIR "/tests/data/network/hexagon_contacts.csv");
   AnalysisConfig cfg;
   cfg.fstars = {1.0, 1.2};
   SnapshotAnalysis a(p.packing, cfg);

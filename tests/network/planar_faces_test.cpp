@@ -66,7 +66,8 @@ TEST(PlanarFaces, SquareTorusHasNmSquaresAndNoWindingFace) {
   // n x m periodic square lattice: V = nm, E = 2nm, V - E + F = 0 gives F = nm squares.
   const int n = 5;
   const int m = 4;
-  const Graph g = Graph::from_packing(packing_of(testing::square_grid(n, m), 0.5, 1.01, Vec2(n, m)));
+  const Graph g =
+      Graph::from_packing(packing_of(testing::square_grid(n, m), 0.5, 1.01, Vec2(n, m)));
   const PlanarFaces f = faces_of(g);
   EXPECT_EQ(sizes_of(f), (std::map<int, int>{{4, n * m}}));
   EXPECT_EQ(f.n_winding(), 0);
@@ -79,10 +80,12 @@ TEST(PlanarFaces, TriangularAndHoneycombTori) {
   const int a = 6;
   const int b = 6;
   const Vec2 box(a, b * testing::kRowHeight);
-  const Graph tri = Graph::from_packing(packing_of(testing::triangular_grid(a, b, true), 0.5, 1.01, box));
+  const Graph tri =
+      Graph::from_packing(packing_of(testing::triangular_grid(a, b, true), 0.5, 1.01, box));
   ASSERT_EQ(tri.n_edges(), 3 * a * b);
   EXPECT_EQ(sizes_of(faces_of(tri)), (std::map<int, int>{{3, 2 * a * b}}));
-  const Graph hex = Graph::from_packing(packing_of(testing::honeycomb_grid(a, b, true), 0.5, 1.01, box));
+  const Graph hex =
+      Graph::from_packing(packing_of(testing::honeycomb_grid(a, b, true), 0.5, 1.01, box));
   ASSERT_EQ(hex.n_edges(), a * b);
   EXPECT_EQ(sizes_of(faces_of(hex)), (std::map<int, int>{{6, a * b / 3}}));
 }
@@ -92,7 +95,8 @@ TEST(PlanarFaces, BandAroundTheBoxHasTwoWindingWalks) {
   // wind around the box, so they are not polygons.
   const int n = 6;
   const int m = 3;
-  const Graph g = Graph::from_packing(packing_of(testing::square_grid(n, m), 0.5, 1.01, Vec2(n, 20)));
+  const Graph g =
+      Graph::from_packing(packing_of(testing::square_grid(n, m), 0.5, 1.01, Vec2(n, 20)));
   const PlanarFaces f = faces_of(g);
   EXPECT_EQ(sizes_of(f), (std::map<int, int>{{4, n * (m - 1)}}));
   EXPECT_EQ(f.n_winding(), 2);
@@ -101,7 +105,8 @@ TEST(PlanarFaces, BandAroundTheBoxHasTwoWindingWalks) {
 
 TEST(PlanarFaces, SingleRingAroundTheBoxIsNotAPolygon) {
   // A row of 6 grains wrapping in x: a cycle whose both faces wind; no polygon, no error.
-  const Graph g = Graph::from_packing(packing_of(testing::square_grid(6, 1), 0.5, 1.01, Vec2(6, 20)));
+  const Graph g =
+      Graph::from_packing(packing_of(testing::square_grid(6, 1), 0.5, 1.01, Vec2(6, 20)));
   const PlanarFaces f = faces_of(g);
   EXPECT_TRUE(f.polygons().empty());
   EXPECT_EQ(f.n_winding(), 2);
@@ -141,8 +146,8 @@ TEST(PlanarFaces, LoopInsideLoopCountsBothAndDropsTwoOuterFaces) {
 TEST(PlanarFaces, BridgesAndDanglingChainsAreRemovedFirst) {
   // Square 0-3 and square 4-7 joined by bridge 2-4, chain 7-8-9 dangling: two squares (a face
   // walk with the bridges would be longer), three bridges.
-  std::vector<Vec2> pts = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {3, 1}, {4, 1},
-                           {4, 2}, {3, 2}, {3, 3}, {3, 4}};
+  std::vector<Vec2> pts = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {3, 1},
+                           {4, 1}, {4, 2}, {3, 2}, {3, 3}, {3, 4}};
   std::vector<std::pair<int, int>> e = cycle_edges(0, 4);
   for (const auto& [u, v] : cycle_edges(0, 4)) e.emplace_back(u + 4, v + 4);
   e.insert(e.end(), {{2, 4}, {7, 8}, {8, 9}});
@@ -168,8 +173,8 @@ TEST(PlanarFaces, TreeHasNoPolygons) {
 
 TEST(PlanarFaces, MeanForceIsOverTheBoundaryEdges) {
   // Square with forces 1, 2, 3, 6 on its edges: mean 3.
-  const PlanarFaces f = faces_of(graph_of({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, cycle_edges(0, 4),
-                                          {1.0, 2.0, 3.0, 6.0}));
+  const PlanarFaces f =
+      faces_of(graph_of({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, cycle_edges(0, 4), {1.0, 2.0, 3.0, 6.0}));
   ASSERT_EQ(f.polygons().size(), 1U);
   EXPECT_DOUBLE_EQ(f.polygons()[0].mean_fn, 3.0);
   EXPECT_EQ(f.polygon_nodes(0).size(), 4U);

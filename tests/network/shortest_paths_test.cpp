@@ -57,8 +57,8 @@ PathStats floyd_warshall(const Graph& g) {
 class AllPairs : public ::testing::TestWithParam<Method> {};
 
 TEST_P(AllPairs, PathGraph) {
-  // P_n: sum n(n^2-1)/6, n(n-1)/2 pairs, D = n-1. n = 150 spans three 64-source batches.
-  for (const int n : {2, 5, 64, 65, 150}) {
+  // P_n: sum n(n^2-1)/6, n(n-1)/2 pairs, D = n-1. n = 300 spans three 128-source batches.
+  for (const int n : {2, 5, 64, 65, 128, 129, 300}) {
     std::vector<Vec2> pts;
     std::vector<std::pair<int, int>> e;
     for (int k = 0; k < n; ++k) pts.emplace_back(k, 0);
@@ -78,8 +78,8 @@ TEST_P(AllPairs, CycleGraph) {
     const auto un = static_cast<std::uint64_t>(n);
     EXPECT_EQ(s.sum_dist, cycle_sum(un)) << n;
     EXPECT_EQ(s.diameter, n / 2) << n;
-    EXPECT_DOUBLE_EQ(s.mean_path(), static_cast<double>(cycle_sum(un)) /
-                                        static_cast<double>(un * (un - 1) / 2));
+    EXPECT_DOUBLE_EQ(s.mean_path(),
+                     static_cast<double>(cycle_sum(un)) / static_cast<double>(un * (un - 1) / 2));
   }
 }
 
@@ -101,8 +101,8 @@ TEST_P(AllPairs, SquareTorus) {
   // C_a x C_b: as for the grid with cycle sums, b^2 T(a) + a^2 T(b); D = a/2 + b/2.
   const int a = 6;
   const int b = 9;
-  const Graph g = Graph::from_packing(
-      packing_of(testing::square_grid(a, b), 0.5, 1.01, Vec2(a, b)));
+  const Graph g =
+      Graph::from_packing(packing_of(testing::square_grid(a, b), 0.5, 1.01, Vec2(a, b)));
   ASSERT_EQ(g.n_edges(), 2 * a * b);
   const PathStats s = paths_of(g, GetParam());
   EXPECT_EQ(s.sum_dist, 81U * cycle_sum(6) + 36U * cycle_sum(9));
@@ -153,8 +153,7 @@ TEST_P(AllPairs, PooledOverComponentsAndEmpty) {
   // P_4 and P_3 apart: sums 10 + 4, pairs 6 + 3, D = 3; isolated node adds nothing.
   std::vector<Vec2> pts;
   for (int k = 0; k < 8; ++k) pts.emplace_back(k, 0);
-  const PathStats s = paths_of(graph_of(pts, {{0, 1}, {1, 2}, {2, 3}, {4, 5}, {5, 6}}),
-                               GetParam());
+  const PathStats s = paths_of(graph_of(pts, {{0, 1}, {1, 2}, {2, 3}, {4, 5}, {5, 6}}), GetParam());
   EXPECT_EQ(s.sum_dist, 14U);
   EXPECT_EQ(s.n_pairs, 9U);
   EXPECT_EQ(s.diameter, 3);
@@ -166,7 +165,7 @@ TEST_P(AllPairs, PooledOverComponentsAndEmpty) {
 TEST_P(AllPairs, AgreesWithFloydWarshallOnRandomGraphs) {
   // Sparse to dense, connected and not, sizes around the 64-source batch boundaries.
   int seed = 1;
-  for (const int n : {1, 10, 63, 64, 65, 130}) {
+  for (const int n : {1, 10, 63, 64, 65, 127, 128, 129, 300}) {
     for (const double mean_deg : {0.5, 1.5, 3.0, 8.0}) {
       const Graph g = testing::random_graph(static_cast<std::uint64_t>(seed++), n,
                                             n > 1 ? mean_deg / (n - 1) : 0.0);

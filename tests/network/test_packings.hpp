@@ -1,16 +1,16 @@
 // Test fixtures: lattice patches and tori, random packings, graphs from points and edges.
 #pragma once
 
-#include "gn/core/rng.hpp"
-#include "gn/core/vec.hpp"
-#include "gn/network/graph.hpp"
-#include "gn/network/packing.hpp"
-
 #include <cmath>
 #include <numbers>
 #include <optional>
 #include <utility>
 #include <vector>
+
+#include "gn/core/rng.hpp"
+#include "gn/core/vec.hpp"
+#include "gn/network/graph.hpp"
+#include "gn/network/packing.hpp"
 
 namespace gn::network::testing {
 
@@ -101,7 +101,8 @@ inline Packing random_planar_packing(std::uint64_t seed, double w, double h, int
 }
 
 /// A graph drawn with the given vertex positions and edge list; edge k gets F_n = fn[k] if given.
-inline Graph graph_of(const std::vector<Vec2>& points, const std::vector<std::pair<int, int>>& edges,
+inline Graph graph_of(const std::vector<Vec2>& points,
+                      const std::vector<std::pair<int, int>>& edges,
                       const std::vector<double>& fn = {}) {
   std::vector<Edge> list;
   for (std::size_t k = 0; k < edges.size(); ++k) {

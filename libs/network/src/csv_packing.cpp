@@ -1,14 +1,14 @@
 // CSV reader for disks and contacts, with errors that name the file and line.
 #include "gn/network/csv_packing.hpp"
 
-#include "gn/core/error.hpp"
-
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <string>
 #include <unordered_map>
+
+#include "gn/core/error.hpp"
 
 namespace gn::network {
 
@@ -27,7 +27,8 @@ void split_fields(std::string_view line, std::vector<std::string_view>& out) {
   std::size_t begin = 0;
   while (true) {
     const std::size_t end = line.find(',', begin);
-    out.push_back(trim(line.substr(begin, end == std::string_view::npos ? line.npos : end - begin)));
+    out.push_back(
+        trim(line.substr(begin, end == std::string_view::npos ? line.npos : end - begin)));
     if (end == std::string_view::npos) return;
     begin = end + 1;
   }

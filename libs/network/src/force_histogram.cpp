@@ -1,10 +1,10 @@
 // Histogram of normalised normal forces.
 #include "gn/network/force_histogram.hpp"
 
+#include <cmath>
+
 #include "gn/core/error.hpp"
 #include "gn/network/force_networks.hpp"
-
-#include <cmath>
 
 namespace gn::network {
 

@@ -1,16 +1,16 @@
 // f* grids, <F_n>, and the per-threshold force-network metrics.
 #include "gn/network/force_networks.hpp"
 
-#include "gn/core/error.hpp"
-#include "gn/network/components.hpp"
-#include "gn/network/planar_faces.hpp"
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
+
+#include "gn/core/error.hpp"
+#include "gn/network/components.hpp"
+#include "gn/network/planar_faces.hpp"
 
 namespace gn::network {
 

@@ -1,12 +1,12 @@
 // CSR contact graph: construction from a packing or an edge list, angular order, filtering.
 #include "gn/network/graph.hpp"
 
-#include "gn/core/error.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <utility>
+
+#include "gn/core/error.hpp"
 
 namespace gn::network {
 
@@ -54,7 +54,8 @@ Graph::Graph(int n_nodes, std::vector<Edge> edges, std::optional<Vec2> periodic_
     buf.clear();
     for (int h = offsets_[v]; h < offsets_[v + 1]; ++h) buf.emplace_back(angle[h], edge_of_[h]);
     std::sort(buf.begin(), buf.end());
-    for (int k = 0; k < static_cast<int>(buf.size()); ++k) edge_of_[offsets_[v] + k] = buf[k].second;
+    for (int k = 0; k < static_cast<int>(buf.size()); ++k)
+      edge_of_[offsets_[v] + k] = buf[k].second;
   }
   link_half_edges();
 
@@ -109,9 +110,10 @@ Graph Graph::from_packing(const Packing& packing, const Region& region) {
     if (packing.periodic_box) {
       const double reach = 2.0 * (packing.r[c.i] + packing.r[c.j]);
       if (reach > packing.periodic_box->minCoeff()) {
-        usage_error("graph: periodic box {} x {} is too small for the contact of grains {} and {} "
-                    "(minimum image ambiguous below twice the sum of radii, {})",
-                    packing.periodic_box->x(), packing.periodic_box->y(), c.i, c.j, reach);
+        usage_error(
+            "graph: periodic box {} x {} is too small for the contact of grains {} and {} "
+            "(minimum image ambiguous below twice the sum of radii, {})",
+            packing.periodic_box->x(), packing.periodic_box->y(), c.i, c.j, reach);
       }
     }
     const Vec2 d = centre_separation(packing, c.i, c.j);
@@ -147,9 +149,7 @@ Graph Graph::filtered(std::span<const std::uint8_t> keep) const {
   return g;
 }
 
-double Graph::mean_degree() const {
-  return n_nodes() == 0 ? 0.0 : 2.0 * n_edges() / n_nodes();
-}
+double Graph::mean_degree() const { return n_nodes() == 0 ? 0.0 : 2.0 * n_edges() / n_nodes(); }
 
 Vec2 Graph::half_edge_vector(int h) const {
   const Edge& e = edges_[edge_of_[h]];

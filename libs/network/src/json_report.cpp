@@ -34,11 +34,12 @@ std::string to_json(const SnapshotReport& report) {
   out += ", \"force_networks\": [";
   for (std::size_t k = 0; k < report.force_networks.size(); ++k) {
     const ForceNetworkRow& r = report.force_networks[k];
-    fmt::format_to(it,
-                   "{}\n  {{\"fstar\": {}, \"n_edges\": {}, \"giant_size\": {}, \"n_clusters\": {}, "
-                   "\"mean_path\": {}, \"diameter\": {}, \"polygons\": ",
-                   k == 0 ? "" : ",", r.fstar, r.n_edges, r.giant_size, r.n_clusters,
-                   r.paths.mean_path(), r.paths.diameter);
+    fmt::format_to(
+        it,
+        "{}\n  {{\"fstar\": {}, \"n_edges\": {}, \"giant_size\": {}, \"n_clusters\": {}, "
+        "\"mean_path\": {}, \"diameter\": {}, \"polygons\": ",
+        k == 0 ? "" : ",", r.fstar, r.n_edges, r.giant_size, r.n_clusters, r.paths.mean_path(),
+        r.paths.diameter);
     write_polygons(out, r.polygons);
     out += '}';
   }

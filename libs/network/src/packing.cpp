@@ -1,11 +1,11 @@
 // Packing validation, duplicate-contact merging and minimum-image separations.
 #include "gn/network/packing.hpp"
 
-#include "gn/core/error.hpp"
-
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
+
+#include "gn/core/error.hpp"
 
 namespace gn::network {
 
@@ -23,8 +23,9 @@ void validate(const Packing& p) {
       usage_error("packing: grain {} has radius {}; radii must be positive", k, p.r[k]);
     }
   }
-  if (p.periodic_box && !(p.periodic_box->x() > 0.0 && p.periodic_box->y() > 0.0 &&
-                          std::isfinite(p.periodic_box->x()) && std::isfinite(p.periodic_box->y()))) {
+  if (p.periodic_box &&
+      !(p.periodic_box->x() > 0.0 && p.periodic_box->y() > 0.0 &&
+        std::isfinite(p.periodic_box->x()) && std::isfinite(p.periodic_box->y()))) {
     usage_error("packing: periodic box {} x {} must have positive finite sides",
                 p.periodic_box->x(), p.periodic_box->y());
   }
@@ -37,8 +38,9 @@ void validate(const Packing& p) {
     }
     if (c.i == c.j) usage_error("packing: contact {} is a self-contact of grain {}", k, c.i);
     if (!(c.fn >= 0.0) || !std::isfinite(c.fn) || !std::isfinite(c.ft)) {
-      usage_error("packing: contact {} ({}, {}) has forces F_n = {}, F_t = {}; need finite F_n >= 0",
-                  k, c.i, c.j, c.fn, c.ft);
+      usage_error(
+          "packing: contact {} ({}, {}) has forces F_n = {}, F_t = {}; need finite F_n >= 0", k,
+          c.i, c.j, c.fn, c.ft);
     }
   }
 }

@@ -1,12 +1,12 @@
 // Face walk over angle-sorted half-edges, outer-face and winding detection, Euler check.
 #include "gn/network/planar_faces.hpp"
 
+#include <cmath>
+#include <cstdint>
+
 #include "gn/core/error.hpp"
 #include "gn/network/bridges.hpp"
 #include "gn/network/components.hpp"
-
-#include <cmath>
-#include <cstdint>
 
 namespace gn::network {
 

@@ -1,22 +1,22 @@
 // All-pairs BFS: a bit-parallel multi-source version and a one-source reference.
 #include "gn/network/shortest_paths.hpp"
 
-#include "gn/core/error.hpp"
-#include "gn/network/components.hpp"
-
 #include <algorithm>
 #include <vector>
+
+#include "gn/core/error.hpp"
+#include "gn/network/components.hpp"
 
 namespace gn::network {
 
 namespace {
 
-// All nodes with an edge, ordered so that each run of `batch` consecutive nodes is a compact patch of the
-// graph: a breadth-first ball grown from the first unassigned node (in breadth-first order) over
-// the unassigned nodes. The closer a batch's sources are to each other, the fewer BFS levels each
-// node stays in the frontier. (Plain breadth-first order was rejected: a stretch of one BFS layer
-// can span the whole width of a tortuous sparse network, and the batch search then costs twice
-// as much.)
+// All nodes with an edge, ordered so that each run of `batch` consecutive nodes is a compact patch
+// of the graph: a breadth-first ball grown from the first unassigned node (in breadth-first order)
+// over the unassigned nodes. The closer a batch's sources are to each other, the fewer BFS levels
+// each node stays in the frontier. (Plain breadth-first order was rejected: a stretch of one BFS
+// layer can span the whole width of a tortuous sparse network, and the batch search then costs
+// twice as much.)
 std::vector<int> compact_batches(const Graph& g, int batch) {
   const int n = g.n_nodes();
   const auto off = g.offsets();
@@ -31,7 +31,8 @@ std::vector<int> compact_batches(const Graph& g, int batch) {
     // A ball may stop short of `batch` nodes (its region is used up); the next ball then
     // continues in the same batch, so batches stay full.
     const std::size_t head = out.size();
-    const std::size_t room = static_cast<std::size_t>(batch) - head % static_cast<std::size_t>(batch);
+    const std::size_t room =
+        static_cast<std::size_t>(batch) - head % static_cast<std::size_t>(batch);
     out.push_back(seed);
     taken[seed] = 1;
     for (std::size_t q = head; q < out.size() && out.size() - head < room; ++q) {
@@ -69,7 +70,14 @@ void AllPairsShortestPaths::run() {
 }
 
 void AllPairsShortestPaths::run_bit_parallel() {
-  constexpr int kBatch = 64;
+  // 128 sources per batch, two 64-bit words per node (the compiler pairs them into one SSE2
+  // operation). Measured on the 512-grain bench packing: 64 sources ~520 us, 128 ~370 us,
+  // 256 ~410 us (larger batches spread over more levels).
+  constexpr int kWords = 2;
+  constexpr int kBatch = 64 * kWords;
+  struct alignas(16) Bits {
+    std::uint64_t w[kWords];
+  };
   const int n = graph_.n_nodes();
   const auto off = graph_.offsets();
   const auto nb = graph_.neighbours();
@@ -77,16 +85,17 @@ void AllPairsShortestPaths::run_bit_parallel() {
   const int n_sources = static_cast<int>(order.size());
 
   // seen[v]: sources that have reached v; frontier[v]: sources that reached v at the last level
-  // (read only for nodes in `active`); next[v]: union of the neighbours' frontiers (kept zero
-  // between levels). The loops have no data-dependent branches: a touched node is appended
-  // unconditionally and the count advanced by a 0/1 value, which matters because the branch
-  // "is this neighbour new?" is unpredictable and dominated the run time.
-  std::vector<std::uint64_t> seen(static_cast<std::size_t>(n), 0);
-  std::vector<std::uint64_t> frontier(static_cast<std::size_t>(n), 0);
-  std::vector<std::uint64_t> next(static_cast<std::size_t>(n), 0);
-  std::vector<int> active(static_cast<std::size_t>(n) + 1);
-  std::vector<int> touched(static_cast<std::size_t>(n) + 1);
-  std::vector<int> reached(static_cast<std::size_t>(n) + 1);  // nodes with seen != 0
+  // (read only for nodes in `active`); next[v]: union of the neighbours' frontiers (zero between
+  // levels). The loops have no data-dependent branches: a touched node is appended
+  // unconditionally and the count advanced by a 0/1 value, because the branch "is this
+  // neighbour new?" is unpredictable and dominated the run time.
+  const std::size_t un = static_cast<std::size_t>(n);
+  std::vector<Bits> seen(un, Bits{});
+  std::vector<Bits> frontier(un, Bits{});
+  std::vector<Bits> next(un, Bits{});
+  std::vector<int> active(un + 1);
+  std::vector<int> touched(un + 1);
+  std::vector<int> reached(un + 1);  // nodes whose seen is non-zero in this batch
   std::uint64_t ordered_sum = 0;
   std::uint64_t ordered_pairs = 0;
   int diameter = 0;
@@ -97,21 +106,23 @@ void AllPairsShortestPaths::run_bit_parallel() {
     std::size_t n_reached = 0;
     for (int k = 0; k < batch; ++k) {
       const int s = order[static_cast<std::size_t>(start + k)];
-      seen[s] = frontier[s] = std::uint64_t{1} << k;
+      seen[s].w[k / 64] = std::uint64_t{1} << (k % 64);
+      frontier[s] = seen[s];
       active[n_active++] = s;
       reached[n_reached++] = s;
     }
     for (std::uint64_t level = 1; n_active > 0; ++level) {
-      // Push: every neighbour of the frontier gets the frontier's sources.
+      // Push: every neighbour of the frontier receives the frontier's sources.
       std::size_t n_touched = 0;
       for (std::size_t a = 0; a < n_active; ++a) {
         const int v = active[a];
-        const std::uint64_t f = frontier[v];
+        const Bits f = frontier[v];
         for (int h = off[v]; h < off[v + 1]; ++h) {
           const int w = nb[h];
           touched[n_touched] = w;
-          n_touched += next[w] == 0 ? 1U : 0U;  // f != 0, so w is listed once
-          next[w] |= f;
+          n_touched += (next[w].w[0] | next[w].w[1]) == 0 ? 1U : 0U;  // f != 0: listed once
+          next[w].w[0] |= f.w[0];
+          next[w].w[1] |= f.w[1];
         }
       }
       // Settle: the sources not seen before reach w at this level.
@@ -119,21 +130,24 @@ void AllPairsShortestPaths::run_bit_parallel() {
       n_active = 0;
       for (std::size_t t = 0; t < n_touched; ++t) {
         const int w = touched[t];
-        const std::uint64_t fresh = next[w] & ~seen[w];
-        reached[n_reached] = w;
-        n_reached += seen[w] == 0 && fresh != 0 ? 1U : 0U;
-        next[w] = 0;
-        seen[w] |= fresh;
+        const Bits fresh{{next[w].w[0] & ~seen[w].w[0], next[w].w[1] & ~seen[w].w[1]}};
+        const bool was_unseen = (seen[w].w[0] | seen[w].w[1]) == 0;
+        const bool is_fresh = (fresh.w[0] | fresh.w[1]) != 0;
+        next[w] = Bits{};
+        seen[w].w[0] |= fresh.w[0];
+        seen[w].w[1] |= fresh.w[1];
         frontier[w] = fresh;
+        count += popcount64(fresh.w[0]) + popcount64(fresh.w[1]);
+        reached[n_reached] = w;
+        n_reached += was_unseen && is_fresh ? 1U : 0U;
         active[n_active] = w;
-        n_active += fresh != 0 ? 1U : 0U;
-        count += popcount64(fresh);
+        n_active += is_fresh ? 1U : 0U;
       }
       ordered_sum += level * count;
       ordered_pairs += count;
       if (count > 0) diameter = std::max(diameter, static_cast<int>(level));
     }
-    for (std::size_t k = 0; k < n_reached; ++k) seen[reached[k]] = 0;
+    for (std::size_t k = 0; k < n_reached; ++k) seen[reached[k]] = Bits{};
   }
   // Every unordered pair was reached once from each end.
   GN_ASSERT(ordered_sum % 2 == 0 && ordered_pairs % 2 == 0);

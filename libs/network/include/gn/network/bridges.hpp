@@ -1,10 +1,10 @@
 // Bridges: edges that lie on no cycle (dangling chains, filaments, links between loops).
 #pragma once
 
-#include "gn/network/graph.hpp"
-
 #include <cstdint>
 #include <vector>
+
+#include "gn/network/graph.hpp"
 
 namespace gn::network {
 

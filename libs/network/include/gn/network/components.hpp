@@ -1,9 +1,9 @@
 // Connected components of a graph, with the giant component and cluster counts.
 #pragma once
 
-#include "gn/network/graph.hpp"
-
 #include <vector>
+
+#include "gn/network/graph.hpp"
 
 namespace gn::network {
 

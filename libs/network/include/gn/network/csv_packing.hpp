@@ -1,9 +1,6 @@
 // Reading a packing from two CSV files (disks and contacts), for packings from any simulator.
 #pragma once
 
-#include "gn/core/vec.hpp"
-#include "gn/network/packing.hpp"
-
 #include <cstdint>
 #include <filesystem>
 #include <istream>
@@ -11,11 +8,14 @@
 #include <string_view>
 #include <vector>
 
+#include "gn/core/vec.hpp"
+#include "gn/network/packing.hpp"
+
 namespace gn::network {
 
 struct CsvPacking {
-  Packing packing;                 ///< canonical (duplicates merged)
-  std::vector<std::int64_t> ids;   ///< disk id of each grain index
+  Packing packing;                ///< canonical (duplicates merged)
+  std::vector<std::int64_t> ids;  ///< disk id of each grain index
   std::size_t merged_duplicates = 0;
   std::size_t wall_contacts = 0;
 };

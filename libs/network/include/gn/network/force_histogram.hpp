@@ -1,9 +1,9 @@
 // P(f_n): histogram of the normalised normal forces f_n = F_n / <F_n>.
 #pragma once
 
-#include "gn/network/graph.hpp"
-
 #include <vector>
+
+#include "gn/network/graph.hpp"
 
 namespace gn::network {
 
@@ -14,9 +14,7 @@ struct Histogram {
   int n = 0;                ///< contacts counted
   std::vector<int> counts;  ///< per bin
   /// Probability density in bin k: counts[k] / (n * bin_width); 0 when n = 0.
-  double density(std::size_t k) const {
-    return n == 0 ? 0.0 : counts[k] / (n * bin_width);
-  }
+  double density(std::size_t k) const { return n == 0 ? 0.0 : counts[k] / (n * bin_width); }
 };
 
 /// Histogram of f_n over the edges (grain-grain contacts) of a graph; <F_n> over the same edges.

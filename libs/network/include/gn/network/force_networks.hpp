@@ -1,12 +1,12 @@
 // Force networks: the contact network restricted to contacts above a force threshold.
 #pragma once
 
+#include <string_view>
+#include <vector>
+
 #include "gn/network/graph.hpp"
 #include "gn/network/polygon_census.hpp"
 #include "gn/network/shortest_paths.hpp"
-
-#include <string_view>
-#include <vector>
 
 namespace gn::network {
 

@@ -1,14 +1,14 @@
 // The contact network as a CSR graph whose adjacency lists are sorted by edge angle.
 #pragma once
 
-#include "gn/core/vec.hpp"
-#include "gn/network/packing.hpp"
-#include "gn/network/region.hpp"
-
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
+
+#include "gn/core/vec.hpp"
+#include "gn/network/packing.hpp"
+#include "gn/network/region.hpp"
 
 namespace gn::network {
 

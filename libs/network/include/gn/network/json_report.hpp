@@ -1,9 +1,9 @@
 // The JSON document `netan file` prints for one analysed packing.
 #pragma once
 
-#include "gn/network/snapshot_analysis.hpp"
-
 #include <string>
+
+#include "gn/network/snapshot_analysis.hpp"
 
 namespace gn::network {
 

@@ -1,20 +1,20 @@
 // Input of the network analyses: grains (centres, radii) and their contacts with forces.
 #pragma once
 
-#include "gn/core/vec.hpp"
-
 #include <cstddef>
 #include <optional>
 #include <vector>
+
+#include "gn/core/vec.hpp"
 
 namespace gn::network {
 
 /// One contact as stored by a simulator. Grains are referred to by their index in Packing.
 struct ContactRecord {
-  int i = 0;         ///< grain index (0 .. n-1)
-  int j = 0;         ///< other grain index, or negative for a wall (never an edge)
-  double fn = 0.0;   ///< normal force magnitude on i, F_n >= 0 (force units)
-  double ft = 0.0;   ///< tangential force on i along t = (-n_y, n_x), n from j to i
+  int i = 0;        ///< grain index (0 .. n-1)
+  int j = 0;        ///< other grain index, or negative for a wall (never an edge)
+  double fn = 0.0;  ///< normal force magnitude on i, F_n >= 0 (force units)
+  double ft = 0.0;  ///< tangential force on i along t = (-n_y, n_x), n from j to i
   /// Contact point, if the simulator stores it. Needed for wall contacts in the force moment
   /// tensor (their normal cannot be computed from two centres); optional for grain pairs.
   std::optional<Vec2> point;

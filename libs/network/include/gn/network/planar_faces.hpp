@@ -1,18 +1,18 @@
 // Polygons of the contact network: bounded faces of its straight-line embedding.
 #pragma once
 
-#include "gn/network/graph.hpp"
-
 #include <span>
 #include <vector>
+
+#include "gn/network/graph.hpp"
 
 namespace gn::network {
 
 /// One bounded face.
 struct Polygon {
-  int size = 0;         ///< edges of the boundary walk (= nodes visited, with repeats)
-  double area = 0.0;    ///< signed area, > 0 (the walk is counter-clockwise)
-  double mean_fn = 0.0; ///< mean F_n over the edges of the boundary walk
+  int size = 0;          ///< edges of the boundary walk (= nodes visited, with repeats)
+  double area = 0.0;     ///< signed area, > 0 (the walk is counter-clockwise)
+  double mean_fn = 0.0;  ///< mean F_n over the edges of the boundary walk
 };
 
 /// Faces of the embedding given by the node positions (plane) or minimum-image edge vectors

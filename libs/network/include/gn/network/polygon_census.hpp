@@ -1,11 +1,11 @@
 // Polygon counts by size and the mean normal force per polygon size.
 #pragma once
 
-#include "gn/network/planar_faces.hpp"
-
 #include <array>
 #include <map>
 #include <span>
+
+#include "gn/network/planar_faces.hpp"
 
 namespace gn::network {
 

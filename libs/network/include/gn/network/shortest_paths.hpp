@@ -1,9 +1,9 @@
 // All-pairs shortest path lengths (in edges) of an unweighted graph: <l>, D and exact sums.
 #pragma once
 
-#include "gn/network/graph.hpp"
-
 #include <cstdint>
+
+#include "gn/network/graph.hpp"
 
 namespace gn::network {
 
@@ -22,11 +22,11 @@ struct PathStats {
 
 /// Breadth-first search from every node.
 ///
-/// Method::BitParallel (default) runs 64 searches at once: each node holds one 64-bit word of
-/// "seen" sources and one of "frontier" sources, and a level pushes the frontier words along the
-/// edges (multi-source BFS, Then et al., VLDB 2014). The 64 sources of a batch are consecutive
-/// in breadth-first order, so they are close and their frontiers overlap, which is where the
-/// speed comes from (~10x over one BFS per source on a 512-grain packing). Method::Bfs is the
+/// Method::BitParallel (default) runs 128 searches at once: each node holds 128 bits of
+/// "seen" sources and 128 of "frontier" sources, and a level pushes the frontier bits along the
+/// edges (multi-source BFS, Then et al., VLDB 2014). The sources of a batch form a compact
+/// breadth-first ball, so they are close and their frontiers overlap, which is where the
+/// speed comes from (~8x over one BFS per source on a 512-grain packing). Method::Bfs is the
 /// textbook one-source-at-a-time version, kept as the readable reference the tests compare with.
 class AllPairsShortestPaths {
  public:

@@ -1,6 +1,8 @@
 // The full analysis of one packing: contact network, polygons, force networks, P(f_n), Sigma.
 #pragma once
 
+#include <vector>
+
 #include "gn/core/vec.hpp"
 #include "gn/network/force_histogram.hpp"
 #include "gn/network/force_networks.hpp"
@@ -8,8 +10,6 @@
 #include "gn/network/polygon_census.hpp"
 #include "gn/network/region.hpp"
 #include "gn/network/shortest_paths.hpp"
-
-#include <vector>
 
 namespace gn::network {
 
@@ -20,7 +20,7 @@ struct AnalysisConfig {
   Region contact_region = Region::whole();
   Region force_region = Region::whole();
   std::vector<double> fstars = default_fstar_grid();  ///< f* grid
-  double histogram_bin_width = 0.1;                    ///< in units of <F_n>
+  double histogram_bin_width = 0.1;                   ///< in units of <F_n>
 };
 
 /// Topology of the contact network of a region (nodes: all grains in it, rattlers included).
@@ -34,13 +34,13 @@ struct NetworkMetrics {
 };
 
 struct SnapshotReport {
-  NetworkMetrics contact;   ///< over contact_region
-  PolygonCounts polygons;   ///< polygons of the contact network of contact_region
-  double mean_fn = 0.0;     ///< <F_n> over the grain-grain contacts of force_region
+  NetworkMetrics contact;  ///< over contact_region
+  PolygonCounts polygons;  ///< polygons of the contact network of contact_region
+  double mean_fn = 0.0;    ///< <F_n> over the grain-grain contacts of force_region
   std::vector<ForceNetworkRow> force_networks;  ///< one per f*, over force_region
-  Histogram fn_histogram;   ///< P(f_n) over force_region
-  Mat2 sigma = Mat2::Zero();  ///< force moment tensor over the grains of force_region
-  int sigma_wall_skipped = 0; ///< wall contacts without a contact point, left out of sigma
+  Histogram fn_histogram;                       ///< P(f_n) over force_region
+  Mat2 sigma = Mat2::Zero();   ///< force moment tensor over the grains of force_region
+  int sigma_wall_skipped = 0;  ///< wall contacts without a contact point, left out of sigma
 };
 
 /// Runs everything for one packing (what `netan analyze` does per snapshot and what the

@@ -1,0 +1,65 @@
+// netan file: one packing from CSV (any simulator) -> the network analysis as JSON on stdout.
+#include <fmt/format.h>
+
+#include <boost/program_options.hpp>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "gn/core/error.hpp"
+#include "gn/network/csv_packing.hpp"
+#include "gn/network/force_networks.hpp"
+#include "gn/network/json_report.hpp"
+#include "gn/network/snapshot_analysis.hpp"
+
+namespace po = boost::program_options;
+
+namespace gn::netan {
+
+int file_command(int argc, char** argv) {
+  std::string disks;
+  std::string contacts;
+  std::vector<double> periodic;
+  std::string fstar = "0:3:0.1";
+  po::options_description opts("netan file options");
+  opts.add_options()("help,h", "show this help and exit")("disks", po::value(&disks)->required(),
+                                                          "disks CSV: header with id,x,y,r")(
+      "contacts", po::value(&contacts)->required(),
+      "contacts CSV: header with i,j,fn[,ft]; j < 0 is a wall contact (not an edge)")(
+      "periodic", po::value(&periodic)->multitoken(),
+      "LX LY: periodic box sides (minimum-image edges, faces on the torus)")(
+      "fstar", po::value(&fstar)->default_value(fstar),
+      "force thresholds f*: START:STOP:STEP or a list a,b,c");
+  po::variables_map vm;
+  po::store(po::parse_command_line(argc, argv, opts), vm);
+  if (vm.count("help")) {
+    fmt::print(
+        "Usage: netan file --disks D.csv --contacts C.csv [--periodic LX LY] "
+        "[--fstar SPEC]\n"
+        "Analyses one packing and prints JSON (see docs/network.md).\n\n");
+    std::cout << opts << '\n';
+    return 0;
+  }
+  po::notify(vm);
+
+  std::optional<Vec2> box;
+  if (vm.count("periodic")) {
+    if (periodic.size() != 2) {
+      usage_error("--periodic takes two values LX LY, got {}", periodic.size());
+    }
+    if (!(periodic[0] > 0.0 && periodic[1] > 0.0)) {
+      usage_error("--periodic {} {}: box sides must be > 0", periodic[0], periodic[1]);
+    }
+    box = Vec2(periodic[0], periodic[1]);
+  }
+  network::AnalysisConfig config;
+  config.fstars = network::parse_fstar_spec(fstar);
+  const network::CsvPacking packing = network::read_packing_csv_files(disks, contacts, box);
+  network::SnapshotAnalysis analysis(packing.packing, config);
+  analysis.run();
+  fmt::print("{}", network::to_json(analysis.report()));
+  return 0;
+}
+
+}  // namespace gn::netan
