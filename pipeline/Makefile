@@ -1,0 +1,54 @@
+# granular-networks pipeline: setup, build, test, and the presets that chain the tools.
+#   make -C pipeline quick   # set up, build, run the quick sweep into results/quick.db
+#   make -C pipeline test    # set up, build, run every test
+ROOT   := $(abspath $(CURDIR)/..)
+BUILD  ?= $(ROOT)/build
+ASAN_BUILD ?= $(ROOT)/build-asan
+RESULTS ?= $(ROOT)/results
+JOBS   ?= 2
+TAPSIM := $(BUILD)/apps/tapsim/tapsim
+
+include $(CURDIR)/quick.mk
+
+.PHONY: all setup build test test-sanitize quick quick-runs quick-summary clean-quick
+all: quick
+
+setup:
+	$(ROOT)/scripts/setup-deps.sh
+
+build: setup
+	cmake -S $(ROOT) -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+# The same suite under AddressSanitizer + UndefinedBehaviorSanitizer.
+test-sanitize: setup
+	cmake -S $(ROOT) -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGN_SANITIZE=ON
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+	ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
+
+# ---- quick preset -------------------------------------------------------------------------
+QUICK_DB    := $(RESULTS)/quick.db
+QUICK_STAMP := $(RESULTS)/quick-runs
+QUICK_RUNS  := $(foreach g,$(GAMMAS),$(QUICK_STAMP)/gamma-$(g).done)
+
+quick: build
+	$(MAKE) -j $(JOBS) quick-runs
+	$(MAKE) quick-summary
+
+quick-runs: $(QUICK_RUNS)
+
+# One tapsim process per Gamma, all writing to one database; re-running resumes or skips.
+$(QUICK_STAMP)/gamma-%.done: $(TAPSIM) $(CURDIR)/quick.mk
+	@mkdir -p $(QUICK_STAMP)
+	$(TAPSIM) --db $(QUICK_DB) --gamma $* --taps $(TAPS) --n $(N) --seed $(SEED) --progress-every 20
+	@touch $@
+
+quick-summary:
+	@echo "Steady-state packing fraction per Gamma (first $(DISCARD) taps discarded), from $(QUICK_DB):"
+	@sqlite3 -cmd ".parameter set @discard $(DISCARD)" $(QUICK_DB) < $(CURDIR)/phi_summary.sql
+
+clean-quick:
+	rm -rf $(QUICK_STAMP) $(QUICK_DB) $(QUICK_DB)-wal $(QUICK_DB)-shm

@@ -1,0 +1,4 @@
+# End-to-end tests of the tools as a user runs them (subprocesses, real databases).
+gn_add_test(apps_test SOURCES tapsim_cli_test.cpp LIBS gn::store)
+target_compile_definitions(apps_test PRIVATE GN_TAPSIM="$<TARGET_FILE:tapsim>")
+add_dependencies(apps_test tapsim)

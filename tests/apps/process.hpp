@@ -1,0 +1,94 @@
+// Running a tool as a subprocess with captured output (for end-to-end tests).
+#pragma once
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gn::testing {
+
+struct ProcessResult {
+  int exit_code = -1;  ///< -1 if killed by a signal
+  std::string out, err;
+};
+
+/// A child process running `argv`, stdout and stderr redirected to files.
+class Process {
+ public:
+  Process(const std::vector<std::string>& argv, const std::string& log_prefix)
+      : out_path_(log_prefix + ".out"), err_path_(log_prefix + ".err") {
+    pid_ = fork();
+    if (pid_ < 0) throw std::runtime_error("fork failed");
+    if (pid_ == 0) {
+      const int out = open(out_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int err = open(err_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(out, 1);
+      dup2(err, 2);
+      const int devnull = open("/dev/null", O_RDONLY);
+      dup2(devnull, 0);
+      std::vector<char*> args;
+      for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+      args.push_back(nullptr);
+      execv(args[0], args.data());
+      _exit(127);
+    }
+  }
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+  ~Process() {
+    if (pid_ > 0 && !reaped_) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+
+  /// True while the child has not exited.
+  bool running() {
+    if (reaped_) return false;
+    int status = 0;
+    const pid_t r = waitpid(pid_, &status, WNOHANG);
+    if (r == pid_) {
+      reaped_ = true;
+      status_ = status;
+      return false;
+    }
+    return true;
+  }
+  void kill_hard() { kill(pid_, SIGKILL); }
+
+  ProcessResult wait() {
+    if (!reaped_) {
+      waitpid(pid_, &status_, 0);
+      reaped_ = true;
+    }
+    ProcessResult r;
+    r.exit_code = WIFEXITED(status_) ? WEXITSTATUS(status_) : -1;
+    r.out = slurp(out_path_);
+    r.err = slurp(err_path_);
+    return r;
+  }
+
+ private:
+  static std::string slurp(const std::string& path) {
+    std::ifstream in(path);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+  pid_t pid_ = -1;
+  bool reaped_ = false;
+  int status_ = 0;
+  std::string out_path_, err_path_;
+};
+
+inline ProcessResult run_process(const std::vector<std::string>& argv, const std::string& log) {
+  Process p(argv, log);
+  return p.wait();
+}
+
+}  // namespace gn::testing

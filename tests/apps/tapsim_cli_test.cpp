@@ -1,0 +1,254 @@
+// tapsim as a user runs it: bad input, resume after a kill, finished runs, concurrent writers.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <thread>
+
+#include "gn/store/database.hpp"
+#include "gn/store/snapshot_store.hpp"
+#include "process.hpp"
+
+namespace gn {
+namespace {
+
+using testing::Process;
+using testing::run_process;
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "gn-apps-XXXXXX").string();
+    path_ = mkdtemp(tmpl.data());
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  [[nodiscard]] std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+std::string bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// A small, fast bed: 24 grains in a 4.39 d wide box.
+std::vector<std::string> tapsim(const std::string& db, std::vector<std::string> extra) {
+  std::vector<std::string> argv = {GN_TAPSIM, "--db", db, "--n", "24", "--width", "4.39", "-q"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return argv;
+}
+
+int count_lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
+
+struct BadInput {
+  std::vector<std::string> args;
+  std::string mentions;  ///< the message must name the offending value or option
+};
+
+class TapsimBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(TapsimBadInput, ExitsTwoWithOneLineAndLeavesTheDatabaseUnchanged) {
+  TempDir dir;
+  const std::string db = dir.file("r.db");
+  // An existing database with one finished run: its bytes must not change.
+  ASSERT_EQ(run_process(tapsim(db, {"--gamma", "1", "--taps", "1"}), dir.file("setup")).exit_code,
+            0);
+  const std::string before = bytes_of(db);
+  std::vector<std::string> args = {GN_TAPSIM, "--db", db};
+  args.insert(args.end(), GetParam().args.begin(), GetParam().args.end());
+  const auto r = run_process(args, dir.file("bad"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(GetParam().mentions), std::string::npos) << r.err;
+  EXPECT_EQ(bytes_of(db), before);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, TapsimBadInput,
+                         ::testing::Values(BadInput{{"--gamma", "4", "--bogus", "1"}, "bogus"},
+                                           BadInput{{"--gamma", "4", "--n", "0"}, "--n"},
+                                           BadInput{{"--gamma", "4", "--n", "-5"}, "-5"},
+                                           BadInput{{"--gamma", "-1"}, "--gamma"},
+                                           BadInput{{"--gamma", "4", "--width", "0.9"}, "0.9"},
+                                           BadInput{{"--gamma", "4", "--taps", "-1"}, "--taps"},
+                                           BadInput{{"--gamma", "four"}, "gamma"},
+                                           BadInput{{"--gamma", "4", "--dt", "0"}, "--dt"}));
+
+TEST(Tapsim, RefusesFilesThatAreNotItsDatabaseWithoutTouchingThem) {
+  TempDir dir;
+  const std::string text = dir.file("notes.csv");
+  std::ofstream(text) << "id,x,y,r\n0,1,2,0.5\n";
+  const std::string newer = dir.file("newer.db");
+  {
+    store::Database db(newer, store::OpenMode::ReadWrite);
+    db.exec("PRAGMA user_version = 99");
+    db.exec("PRAGMA wal_checkpoint(TRUNCATE)");
+  }
+  for (const auto& path : {text, newer}) {
+    const std::string before = bytes_of(path);
+    const auto r = run_process({GN_TAPSIM, "--db", path, "--gamma", "1", "--taps", "1", "-q"},
+                               dir.file("run"));
+    EXPECT_EQ(r.exit_code, 2) << path << ": " << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(path), std::string::npos) << r.err;
+    EXPECT_EQ(bytes_of(path), before) << path;
+  }
+}
+
+TEST(Tapsim, BadInputDoesNotCreateADatabase) {
+  TempDir dir;
+  const std::string db = dir.file("absent.db");
+  const auto r = run_process({GN_TAPSIM, "--db", db, "--gamma", "-2"}, dir.file("run"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(db));
+}
+
+TEST(Tapsim, HelpAndVersionExitZero) {
+  TempDir dir;
+  const auto help = run_process({GN_TAPSIM, "--help"}, dir.file("help"));
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* option : {"--gamma", "--taps", "--stable-steps", "--v-tol", "--max-relax"})
+    EXPECT_NE(help.out.find(option), std::string::npos) << option;
+  const auto version = run_process({GN_TAPSIM, "--version"}, dir.file("version"));
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.out.rfind("tapsim ", 0), 0u) << version.out;
+}
+
+/// Every stored value of every snapshot of a database, in a canonical order.
+struct Dump {
+  std::vector<std::int64_t> ints;
+  std::vector<double> reals;
+};
+
+Dump dump(const std::string& path) {
+  store::Database db(path, store::OpenMode::ReadOnly);
+  Dump d;
+  store::Statement snaps(db,
+                         "SELECT seq, n_particles, n_contacts, steps, flags, phi, relax_time "
+                         "FROM snapshots ORDER BY seq");
+  while (snaps.step()) {
+    for (int c = 0; c < 5; ++c) d.ints.push_back(snaps.column_int(c));
+    for (int c = 5; c < 7; ++c) d.reals.push_back(snaps.column_double(c));
+  }
+  store::Statement parts(
+      db,
+      "SELECT s.seq, p.particle_id, x, y, r, theta, vx, vy, omega, fx, fy, torque"
+      " FROM particles p JOIN snapshots s USING (snapshot_id)"
+      " ORDER BY s.seq, p.particle_id");
+  while (parts.step()) {
+    for (int c = 0; c < 2; ++c) d.ints.push_back(parts.column_int(c));
+    for (int c = 2; c < 12; ++c) d.reals.push_back(parts.column_double(c));
+  }
+  store::Statement cons(db,
+                        "SELECT s.seq, i, j, fn, ft, xi, cx, cy FROM contacts c"
+                        " JOIN snapshots s USING (snapshot_id) ORDER BY s.seq, i, j");
+  while (cons.step()) {
+    for (int c = 0; c < 3; ++c) d.ints.push_back(cons.column_int(c));
+    for (int c = 3; c < 8; ++c) d.reals.push_back(cons.column_double(c));
+  }
+  return d;
+}
+
+void expect_identical(const Dump& a, const Dump& b) {
+  ASSERT_EQ(a.ints, b.ints);
+  ASSERT_EQ(a.reals.size(), b.reals.size());
+  // Bit-for-bit, not within a tolerance: resume must reproduce the uninterrupted run exactly.
+  EXPECT_EQ(std::memcmp(a.reals.data(), b.reals.data(), a.reals.size() * sizeof(double)), 0);
+}
+
+std::int64_t stored_snapshots(const std::string& path) {
+  try {
+    store::Database db(path, store::OpenMode::ReadOnly);
+    store::Statement st(db, "SELECT count(*) FROM snapshots");
+    st.step();
+    return st.column_int(0);
+  } catch (...) {
+    return 0;  // not created yet
+  }
+}
+
+TEST(Tapsim, ResumeAfterAKillReproducesTheUninterruptedRunExactly) {
+  TempDir dir;
+  const std::vector<std::string> params = {"--gamma", "4", "--taps", "30", "--seed", "5"};
+  const std::string whole = dir.file("whole.db");
+  ASSERT_EQ(run_process(tapsim(whole, params), dir.file("whole")).exit_code, 0);
+
+  const std::string cut = dir.file("cut.db");
+  {
+    Process p(tapsim(cut, params), dir.file("cut1"));
+    // Kill it (SIGKILL: no clean-up) once a few taps are stored, mid-run.
+    while (p.running() && stored_snapshots(cut) < 8)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_TRUE(p.running()) << "the run finished before it could be killed";
+    p.kill_hard();
+    p.wait();
+  }
+  const auto stored = stored_snapshots(cut);
+  EXPECT_GE(stored, 8);
+  EXPECT_LT(stored, 31);
+  const auto resumed = run_process(tapsim(cut, params), dir.file("cut2"));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("resuming after snapshot"), std::string::npos) << resumed.out;
+  expect_identical(dump(whole), dump(cut));
+
+  // The finished run is reported and not redone.
+  const std::string before = bytes_of(cut);
+  const auto again = run_process(tapsim(cut, params), dir.file("cut3"));
+  EXPECT_EQ(again.exit_code, 0);
+  EXPECT_NE(again.out.find("already finished"), std::string::npos) << again.out;
+  EXPECT_EQ(stored_snapshots(cut), 31);
+}
+
+TEST(Tapsim, ExplicitResumeUsesTheStoredParameters) {
+  TempDir dir;
+  const std::string whole = dir.file("whole.db");
+  ASSERT_EQ(run_process(tapsim(whole, {"--gamma", "2", "--taps", "20"}), dir.file("a")).exit_code,
+            0);
+  const std::string cut = dir.file("cut.db");
+  {
+    Process p(tapsim(cut, {"--gamma", "2", "--taps", "20"}), dir.file("b"));
+    while (p.running() && stored_snapshots(cut) < 4)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_TRUE(p.running());
+    p.kill_hard();
+    p.wait();
+  }
+  // --resume 1 with no other parameters: Gamma, N, width and taps come from run_params.
+  const auto r = run_process({GN_TAPSIM, "--db", cut, "--resume", "1", "-q"}, dir.file("c"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_identical(dump(whole), dump(cut));
+  const auto missing = run_process({GN_TAPSIM, "--db", cut, "--resume", "9"}, dir.file("d"));
+  EXPECT_EQ(missing.exit_code, 2);
+}
+
+TEST(Tapsim, TwoProcessesWritingOneDatabaseBothFinish) {
+  TempDir dir;
+  const std::string db = dir.file("shared.db");
+  Process a(tapsim(db, {"--gamma", "1", "--taps", "25"}), dir.file("a"));
+  Process b(tapsim(db, {"--gamma", "8", "--taps", "25"}), dir.file("b"));
+  const auto ra = a.wait();
+  const auto rb = b.wait();
+  EXPECT_EQ(ra.exit_code, 0) << ra.err;
+  EXPECT_EQ(rb.exit_code, 0) << rb.err;
+  store::Database check(db, store::OpenMode::ReadOnly);
+  store::Statement st(check,
+                      "SELECT r.status, count(s.snapshot_id) FROM runs r JOIN snapshots s"
+                      " USING (run_id) GROUP BY r.run_id ORDER BY r.run_id");
+  int runs = 0;
+  while (st.step()) {
+    ++runs;
+    EXPECT_EQ(st.column_text(0), "finished");
+    EXPECT_EQ(st.column_int(1), 26);
+  }
+  EXPECT_EQ(runs, 2);
+}
+
+}  // namespace
+}  // namespace gn

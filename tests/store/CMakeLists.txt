@@ -1,0 +1,1 @@
+gn_add_test(store_test SOURCES database_test.cpp snapshot_store_test.cpp LIBS gn::store)
