@@ -8,4 +8,5 @@ gn_add_test(dem_test
     packing_fraction_test.cpp
     tap_protocol_test.cpp
     equilibrium_test.cpp
+    determinism_test.cpp
   LIBS gn::dem)

@@ -1,0 +1,172 @@
+// Determinism (STYLE §8): a seeded 64-grain deposit-and-tap run is bit-reproducible in-process,
+// matches a committed hash, and resuming from a stored state continues bit-exactly.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <numbers>
+#include <vector>
+
+#include "gn/dem/deposit.hpp"
+#include "gn/dem/equilibrium.hpp"
+#include "gn/dem/tap_protocol.hpp"
+#include "gn/dem/world.hpp"
+
+namespace gn::dem {
+namespace {
+
+// FNV-1a (64 bit) over raw bytes.
+class Fnv1a {
+ public:
+  void add(const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < n; ++k) {
+      h_ ^= b[k];
+      h_ *= 0x100000001b3ull;
+    }
+  }
+  void add(const std::vector<double>& v) { add(v.data(), v.size() * sizeof(double)); }
+  [[nodiscard]] std::uint64_t value() const { return h_; }
+
+ private:
+  std::uint64_t h_ = 0xcbf29ce484222325ull;
+};
+
+std::uint64_t state_hash(const World& w) {
+  Fnv1a h;
+  const Particles& p = w.particles();
+  for (const auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.theta, &p.omega}) h.add(*v);
+  for (const ContactRecord& c : w.contacts()) {
+    h.add(&c.i, sizeof c.i);
+    h.add(&c.j, sizeof c.j);
+    h.add(&c.xi, sizeof c.xi);
+  }
+  const std::uint64_t steps = w.steps();
+  h.add(&steps, sizeof steps);
+  return h.value();
+}
+
+WorldConfig small_box() {
+  WorldConfig c;
+  c.width = 5.0;
+  return c;
+}
+
+// The scene: 64 grains, seed 11, dropped from a 30 d high dilute column and relaxed (capped at
+// 10 time units: the top grains need ~8 to land), then two taps at Gamma = 4 (relaxations
+// capped at 1.5): ~1.5e5 steps. Equilibrium is not the point here; the caps keep it short.
+World seeded_run() {
+  DepositParams d;
+  d.n = 64;
+  d.width = 5.0;
+  d.seed = 11;
+  World w(small_box(), random_column(d));
+  EquilibriumParams settle;
+  settle.max_relax = 10.0;
+  EquilibriumDetector det(settle);
+  relax(w, det);
+  EquilibriumParams quick;
+  quick.max_relax = 1.5;
+  EquilibriumDetector tap_det(quick);
+  for (int k = 0; k < 2; ++k) tap(w, TapParams{4.0, 0.5 * std::numbers::pi}, tap_det);
+  return w;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+void expect_bit_identical(const World& a, const World& b) {
+  const Particles &p = a.particles(), &q = b.particles();
+  EXPECT_TRUE(same_bits(p.x, q.x));
+  EXPECT_TRUE(same_bits(p.y, q.y));
+  EXPECT_TRUE(same_bits(p.vx, q.vx));
+  EXPECT_TRUE(same_bits(p.vy, q.vy));
+  EXPECT_TRUE(same_bits(p.theta, q.theta));
+  EXPECT_TRUE(same_bits(p.omega, q.omega));
+  EXPECT_TRUE(same_bits(p.fx, q.fx));
+  EXPECT_TRUE(same_bits(p.fy, q.fy));
+  EXPECT_TRUE(same_bits(p.torque, q.torque));
+  const auto ca = a.contacts(), cb = b.contacts();
+  ASSERT_EQ(ca.size(), cb.size());
+  for (std::size_t k = 0; k < ca.size(); ++k) {
+    EXPECT_EQ(ca[k].i, cb[k].i);
+    EXPECT_EQ(ca[k].j, cb[k].j);
+    EXPECT_EQ(std::memcmp(&ca[k].xi, &cb[k].xi, sizeof(double)), 0);
+    EXPECT_EQ(std::memcmp(&ca[k].fn, &cb[k].fn, sizeof(double)), 0);
+    EXPECT_EQ(std::memcmp(&ca[k].ft, &cb[k].ft, sizeof(double)), 0);
+  }
+  EXPECT_EQ(a.steps(), b.steps());
+}
+
+TEST(Determinism, SameSeedGivesBitIdenticalRunsInProcess) {
+  const World a = seeded_run();
+  const World b = seeded_run();
+  expect_bit_identical(a, b);
+  EXPECT_GT(a.contacts().size(), 64u);  // a real packing, not a dilute gas
+}
+
+// The committed hash of seeded_run(). It is the one number in this suite taken from the
+// program's own output: it changes, on purpose, whenever the physics, the integration order,
+// the summation order or the deposit changes -- and also when an optimisation changes any
+// floating-point rounding (e.g. dx * (1/d) instead of dx / d), which is what it is there to
+// catch. If such a change is intended, regenerate: build dem_test, run
+//   dem_test --gtest_filter=Determinism.MatchesCommittedHash
+// and copy the "actual" value printed in the failure into kCommittedHash (and say why in the
+// commit message). Computed with the libs/dem of commit d913169 (Release and ASan+UBSan Debug
+// builds agree), x86-64, GCC; the libs/dem of e9bb1d7 gave 0xe531e9b99515d11e (d913169 computes
+// the contact normal as dx * (1/d), which rounds differently).
+constexpr std::uint64_t kCommittedHash = 0x6d2c394132030b42ull;
+
+TEST(Determinism, MatchesCommittedHash) {
+  const std::uint64_t h = state_hash(seeded_run());
+  EXPECT_EQ(h, kCommittedHash) << "actual: 0x" << std::hex << h << "ull";
+}
+
+// Drives the box by hand along a tap, so a run can be cut mid-tap (box moving).
+BoxState tap_box(std::uint64_t k, double dt) {
+  const TapParams tp{4.0, 0.5 * std::numbers::pi};
+  const double t = static_cast<double>(k) * dt, w = 2.0 * std::numbers::pi * tp.nu;
+  if (t >= 0.5 / tp.nu) return BoxState{};
+  const double a = tp.amplitude(1.0);
+  return BoxState{a * std::sin(w * t), a * w * std::cos(w * t)};
+}
+
+// Resume invariant: a World rebuilt from a stored state (particles with their forces, the
+// springs via restore_springs, the box, the step count; forces_valid = true) continues
+// bit-identically to the original. The cut is at several points of a tap on a settled pile:
+// mid-rise, mid-fall (box moving, grains in flight and colliding) and after it.
+TEST(Determinism, ResumeFromStoredStateIsBitExact) {
+  DepositParams d;
+  d.n = 64;
+  d.width = 5.0;
+  d.seed = 5;
+  World base(small_box(), random_column(d));
+  EquilibriumParams settle;
+  settle.max_relax = 10.0;
+  EquilibriumDetector det(settle);
+  relax(base, det);
+  ASSERT_GT(base.contacts().size(), 64u);  // a settled pile
+  const double dt = base.config().dt;
+  for (const std::uint64_t cut : {1000u, 2500u, 4000u}) {
+    World original = base;
+    const std::uint64_t t0 = original.steps();
+    for (std::uint64_t k = 1; k <= cut; ++k) original.step(tap_box(k, dt));
+    // The stored state, as a snapshot would hold it.
+    const Particles stored = original.particles();
+    const std::vector<ContactRecord> springs = original.contacts();
+    World resumed(original.config(), stored, original.box(), /*forces_valid=*/true);
+    resumed.restore_springs(springs);
+    resumed.set_steps(original.steps());
+    expect_bit_identical(original, resumed);
+    for (std::uint64_t k = cut + 1; k <= cut + 3000; ++k) {
+      original.step(tap_box(k, dt));
+      resumed.step(tap_box(k, dt));
+    }
+    expect_bit_identical(original, resumed);
+    EXPECT_EQ(original.steps(), t0 + cut + 3000);
+  }
+}
+
+}  // namespace
+}  // namespace gn::dem
