@@ -31,23 +31,14 @@ TEST(Bridges, PathIsAllBridgesCycleHasNone) {
 }
 
 TEST(Bridges, BridgeBetweenTwoLoopsAndDanglingChain) {
-  // Square 0-3, square 4-7, edge 2-4 joins them (bridge), chain 7-8-9 dangles (2 bridges).
-  std::vector<Vec2> pts = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {3, 1},
-                           {4, 1}, {4, 2}, {3, 2}, {3, 3}, {3, 4}};
-  std::vector<std::pair<int, int>> e = cycle_edges(0, 4);
-  for (const auto& [u, v] : cycle_edges(0, 4)) e.emplace_back(u + 4, v + 4);
-  e.emplace_back(2, 4);  // edge 8
-  e.emplace_back(7, 8);  // edge 9
-  e.emplace_back(8, 9);  // edge 10
-  const std::vector<std::uint8_t> b = bridges_of(graph_of(pts, e));
+  // Squares (edges 0-7) joined by edge 8 (bridge), chain edges 9, 10 dangling (bridges).
   const std::vector<std::uint8_t> expected = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1};
-  EXPECT_EQ(b, expected);
+  EXPECT_EQ(bridges_of(testing::two_squares_bridge_and_chain()), expected);
 }
 
 TEST(Bridges, CutVertexIsNotABridge) {
-  // Two triangles sharing vertex 0 (a bow tie): no bridge although 0 is a cut vertex.
-  const Graph g = graph_of({{0, 0}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}},
-                           {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {3, 4}, {4, 0}});
+  // Bow tie: no bridge although the shared vertex is a cut vertex.
+  const Graph g = testing::bow_tie();
   Bridges b(g);
   b.run();
   EXPECT_EQ(b.n_bridges(), 0);

@@ -67,28 +67,16 @@ TEST(Graph, WallContactsAreNotEdgesAndRegionKeepsInternalEdges) {
 
 TEST(Graph, PeriodicEdgesUseTheMinimumImage) {
   // Grains at x = 0.2 and x = 9.8 in a 10-wide box are 0.4 apart through the boundary.
-  Packing p;
-  p.x = {0.2, 9.8};
-  p.y = {5.0, 5.0};
-  p.r = {0.5, 0.5};
-  p.contacts = {{0, 1, 1.0, 0.0, std::nullopt}};
-  p.periodic_box = Vec2(10.0, 10.0);
-  const Graph g = Graph::from_packing(p);
+  const Graph g = Graph::from_packing(testing::two_grains(0.2, 9.8, Vec2(10.0, 10.0)));
   ASSERT_EQ(g.n_edges(), 1);
   EXPECT_NEAR(g.edge(0).dx, -0.4, 1e-12);
   EXPECT_NEAR(g.edge(0).dy, 0.0, 1e-12);
 }
 
 TEST(Graph, TooSmallPeriodicBoxIsRejected) {
-  Packing p;
-  p.x = {0.0, 1.0};
-  p.y = {0.0, 0.0};
-  p.r = {0.5, 0.5};
-  p.contacts = {{0, 1, 1.0, 0.0, std::nullopt}};
-  p.periodic_box = Vec2(3.0, 3.0);  // needs >= 2 (r_i + r_j) = 2: fine
-  EXPECT_NO_THROW(Graph::from_packing(p));
-  p.periodic_box = Vec2(1.9, 3.0);
-  EXPECT_THROW(Graph::from_packing(p), UsageError);
+  // The minimum image is unambiguous for sides >= 2 (r_i + r_j) = 2.
+  EXPECT_NO_THROW(Graph::from_packing(testing::two_grains(0.0, 1.0, Vec2(3.0, 3.0))));
+  EXPECT_THROW(Graph::from_packing(testing::two_grains(0.0, 1.0, Vec2(1.9, 3.0))), UsageError);
 }
 
 TEST(Graph, DuplicateAndSelfContactsAreRejected) {

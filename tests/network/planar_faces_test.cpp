@@ -144,21 +144,15 @@ TEST(PlanarFaces, LoopInsideLoopCountsBothAndDropsTwoOuterFaces) {
 }
 
 TEST(PlanarFaces, BridgesAndDanglingChainsAreRemovedFirst) {
-  // Square 0-3 and square 4-7 joined by bridge 2-4, chain 7-8-9 dangling: two squares (a face
-  // walk with the bridges would be longer), three bridges.
-  std::vector<Vec2> pts = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {3, 1},
-                           {4, 1}, {4, 2}, {3, 2}, {3, 3}, {3, 4}};
-  std::vector<std::pair<int, int>> e = cycle_edges(0, 4);
-  for (const auto& [u, v] : cycle_edges(0, 4)) e.emplace_back(u + 4, v + 4);
-  e.insert(e.end(), {{2, 4}, {7, 8}, {8, 9}});
-  const PlanarFaces f = faces_of(graph_of(pts, e));
+  // Two squares joined by a bridge, a chain dangling: two squares (a face walk with the bridges
+  // would be longer), three bridges.
+  const PlanarFaces f = faces_of(testing::two_squares_bridge_and_chain());
   EXPECT_EQ(sizes_of(f), (std::map<int, int>{{4, 2}}));
   EXPECT_EQ(f.n_bridges(), 3);
 }
 
 TEST(PlanarFaces, CutVertexBowTieGivesTwoTriangles) {
-  const PlanarFaces f = faces_of(graph_of({{0, 0}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}},
-                                          {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {3, 4}, {4, 0}}));
+  const PlanarFaces f = faces_of(testing::bow_tie());
   EXPECT_EQ(sizes_of(f), (std::map<int, int>{{3, 2}}));
   EXPECT_EQ(f.n_outer(), 1);  // one component, one outer walk of 6 edges
 }

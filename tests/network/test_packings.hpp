@@ -130,6 +130,34 @@ inline std::vector<std::pair<int, int>> cycle_edges(int first, int n) {
   return e;
 }
 
+/// Square 0-3 and square 4-7 joined by the bridge 2-4 (edge 8), with the chain 7-8-9 dangling
+/// (edges 9, 10): 3 bridges, 2 squares.
+inline Graph two_squares_bridge_and_chain() {
+  const std::vector<Vec2> pts = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {3, 1},
+                                 {4, 1}, {4, 2}, {3, 2}, {3, 3}, {3, 4}};
+  std::vector<std::pair<int, int>> e = cycle_edges(0, 4);
+  for (const auto& [u, v] : cycle_edges(0, 4)) e.emplace_back(u + 4, v + 4);
+  e.insert(e.end(), {{2, 4}, {7, 8}, {8, 9}});
+  return graph_of(pts, e);
+}
+
+/// Two triangles sharing vertex 0 (a bow tie): 0 is a cut vertex, no edge is a bridge.
+inline Graph bow_tie() {
+  return graph_of({{0, 0}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}},
+                  {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {3, 4}, {4, 0}});
+}
+
+/// Two grains of radius 0.5 at (x0, 5) and (x1, 5) with one contact, in an optional box.
+inline Packing two_grains(double x0, double x1, std::optional<Vec2> box = std::nullopt) {
+  Packing p;
+  p.x = {x0, x1};
+  p.y = {5.0, 5.0};
+  p.r = {0.5, 0.5};
+  p.contacts = {{0, 1, 1.0, 0.0, std::nullopt}};
+  p.periodic_box = box;
+  return p;
+}
+
 /// Random simple graph with n nodes, each pair joined with probability prob; positions random
 /// (the geometry is irrelevant to distances and bridges).
 inline Graph random_graph(std::uint64_t seed, int n, double prob) {

@@ -14,6 +14,7 @@ namespace gn::network {
 class Bridges {
  public:
   explicit Bridges(const Graph& graph) : graph_(graph) {}
+  explicit Bridges(const Graph&&) = delete;  // keeps a reference: no temporaries
   void run();
 
   /// One byte per edge: 1 if the edge is a bridge.

@@ -11,6 +11,7 @@ namespace gn::network {
 class Components {
  public:
   explicit Components(const Graph& graph) : graph_(graph) {}
+  explicit Components(const Graph&&) = delete;  // keeps a reference: no temporaries
   void run();
 
   /// Number of components, isolated nodes included.

@@ -22,6 +22,7 @@ class ForceHistogram {
  public:
   /// Throws gn::UsageError unless bin_width is finite and > 0.
   ForceHistogram(const Graph& graph, double bin_width);
+  ForceHistogram(const Graph&&, double) = delete;  // keeps a reference: no temporaries
   void run();
   const Histogram& result() const { return hist_; }
 

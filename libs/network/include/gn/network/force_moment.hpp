@@ -27,6 +27,7 @@ class ForceMomentTensor {
  public:
   ForceMomentTensor(const Packing& packing, const Region& region)
       : packing_(packing), region_(region) {}
+  ForceMomentTensor(const Packing&&, const Region&) = delete;  // no temporaries
   void run();
 
   /// Row index = component of r, column index = component of F: (0,1) is xy = sum r_x F_y.

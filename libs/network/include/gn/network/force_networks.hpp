@@ -45,6 +45,7 @@ class ForceNetworkSweep {
  public:
   ForceNetworkSweep(const Graph& graph, std::vector<double> fstars)
       : graph_(graph), fstars_(std::move(fstars)) {}
+  ForceNetworkSweep(const Graph&&, std::vector<double>) = delete;  // no temporaries
   void run();
 
   double mean_fn() const { return mean_fn_; }

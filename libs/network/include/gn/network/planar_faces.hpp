@@ -40,6 +40,7 @@ struct Polygon {
 class PlanarFaces {
  public:
   explicit PlanarFaces(const Graph& graph) : graph_(graph) {}
+  explicit PlanarFaces(const Graph&&) = delete;  // keeps a reference: no temporaries
   void run();
 
   const std::vector<Polygon>& polygons() const { return polygons_; }

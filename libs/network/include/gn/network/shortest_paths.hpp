@@ -34,6 +34,7 @@ class AllPairsShortestPaths {
 
   explicit AllPairsShortestPaths(const Graph& graph, Method method = Method::BitParallel)
       : graph_(graph), method_(method) {}
+  AllPairsShortestPaths(const Graph&&, Method = Method::BitParallel) = delete;  // no temporaries
   void run();
   const PathStats& result() const { return stats_; }
 

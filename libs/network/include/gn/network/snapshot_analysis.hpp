@@ -50,6 +50,7 @@ class SnapshotAnalysis {
  public:
   SnapshotAnalysis(const Packing& packing, AnalysisConfig config)
       : packing_(packing), config_(std::move(config)) {}
+  SnapshotAnalysis(const Packing&&, AnalysisConfig) = delete;  // no temporaries
   void run();
   const SnapshotReport& report() const { return report_; }
 
