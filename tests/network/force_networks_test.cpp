@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "gn/core/error.hpp"
 #include "test_packings.hpp"
 
@@ -90,6 +92,24 @@ TEST(ForceNetworks, ClustersGiantAndPolygonsAcrossTheSweep) {
   EXPECT_EQ(rows[2].giant_size, 0);
   EXPECT_EQ(rows[2].n_clusters, 0);
   EXPECT_EQ(rows[2].paths.mean_path(), 0.0);
+}
+
+TEST(ForceNetworks, SweepRowsEqualSingleThresholdAnalyses) {
+  // The sweep reuses a row when the kept edge count does not change; every row must still equal
+  // the analysis of its own threshold. Forces are rounded to 0.25 so that many thresholds tie.
+  Packing p = testing::random_planar_packing(9, 14.0, 14.0, 4000);
+  for (ContactRecord& c : p.contacts) c.fn = std::round(c.fn * 4.0) / 4.0;
+  const Graph g = Graph::from_packing(p);
+  ForceNetworkSweep sweep(g, default_fstar_grid());
+  sweep.run();
+  for (const ForceNetworkRow& row : sweep.rows()) {
+    const ForceNetworkRow direct = analyze_force_network(g, row.fstar, sweep.mean_fn());
+    EXPECT_EQ(row.n_edges, direct.n_edges) << row.fstar;
+    EXPECT_EQ(row.giant_size, direct.giant_size) << row.fstar;
+    EXPECT_EQ(row.n_clusters, direct.n_clusters) << row.fstar;
+    EXPECT_EQ(row.paths, direct.paths) << row.fstar;
+    EXPECT_EQ(row.polygons.total, direct.polygons.total) << row.fstar;
+  }
 }
 
 TEST(ForceNetworks, ZeroForceContactsAreNotInTheFstarZeroNetwork) {

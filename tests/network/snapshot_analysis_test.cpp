@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "gn/core/error.hpp"
+#include "gn/network/planar_faces.hpp"
 #include "test_packings.hpp"
 
 namespace gn::network {
@@ -92,6 +93,21 @@ TEST(SnapshotAnalysis, RegionsSeparateContactAndForceMetrics) {
   EXPECT_EQ(r.polygons.of_class(4).count, 6);
   EXPECT_EQ(r.force_networks[0].n_edges, 17);
   EXPECT_EQ(r.force_networks[0].n_nodes, 12);
+}
+
+TEST(SnapshotAnalysis, ReusedFullNetworkMatchesDirectComputation) {
+  // With one region and all F_n > 0 the contact metrics are taken from the f* = 0 row; they
+  // must equal a direct computation on the contact graph.
+  const Packing p = testing::random_planar_packing(5, 15.0, 15.0, 5000);
+  const SnapshotReport r = analyse(p);
+  const Graph g = Graph::from_packing(p);
+  const NetworkMetrics direct = measure_network(g);
+  EXPECT_EQ(r.contact.paths, direct.paths);
+  EXPECT_EQ(r.contact.n_components, direct.n_components);
+  PlanarFaces faces(g);
+  faces.run();
+  EXPECT_EQ(r.polygons.total, static_cast<int>(faces.polygons().size()));
+  ASSERT_GT(r.polygons.total, 20);
 }
 
 TEST(SnapshotAnalysis, EulerViolationPropagatesAsRuntimeError) {

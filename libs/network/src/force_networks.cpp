@@ -113,6 +113,12 @@ std::vector<std::string_view> split(std::string_view s, char sep) {
   return parts;
 }
 
+int count_above(const Graph& g, double threshold) {
+  int n = 0;
+  for (const Edge& e : g.edges()) n += e.fn > threshold ? 1 : 0;
+  return n;
+}
+
 }  // namespace
 
 std::vector<double> parse_fstar_spec(std::string_view spec) {
@@ -168,7 +174,20 @@ void ForceNetworkSweep::run() {
   mean_fn_ = mean_normal_force(graph_);
   rows_.clear();
   rows_.reserve(fstars_.size());
-  for (const double f : fstars_) rows_.push_back(analyze_force_network(graph_, f, mean_fn_));
+  for (const double f : fstars_) {
+    // The kept sets are nested (F_n > t shrinks as t grows), so for non-decreasing thresholds
+    // an equal edge count means the same network: reuse the previous row.
+    const double t = f * mean_fn_;
+    if (!rows_.empty() && t >= rows_.back().threshold &&
+        count_above(graph_, t) == rows_.back().n_edges) {
+      ForceNetworkRow row = rows_.back();
+      row.fstar = f;
+      row.threshold = t;
+      rows_.push_back(std::move(row));
+      continue;
+    }
+    rows_.push_back(analyze_force_network(graph_, f, mean_fn_));
+  }
 }
 
 }  // namespace gn::network

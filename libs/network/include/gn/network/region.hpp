@@ -27,6 +27,8 @@ struct Region {
     return {x_lo, x_hi, y_lo, y_hi};
   }
 
+  bool operator==(const Region&) const = default;
+
   bool contains(double x, double y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
 };
 

@@ -60,7 +60,8 @@ class SnapshotAnalysis {
   SnapshotReport report_;
 };
 
-/// Topology metrics of one graph (helper of SnapshotAnalysis, public for reuse and tests).
-NetworkMetrics measure_network(const Graph& graph);
+/// Topology metrics of one graph (helper of SnapshotAnalysis, public for reuse and tests); pass
+/// `known_paths` when the distance statistics of this exact graph are already computed.
+NetworkMetrics measure_network(const Graph& graph, const PathStats* known_paths = nullptr);
 
 }  // namespace gn::network
