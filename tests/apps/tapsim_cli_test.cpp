@@ -53,6 +53,10 @@ struct BadInput {
   std::string mentions;  ///< the message must name the offending value or option
 };
 
+void PrintTo(const BadInput& b, std::ostream* os) {
+  for (const auto& a : b.args) *os << a << ' ';
+}
+
 class TapsimBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(TapsimBadInput, ExitsTwoWithOneLineAndLeavesTheDatabaseUnchanged) {

@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Sensitivity of the steady state to the equilibrium detector (issue: tapsim, DESIGN §3).
+# Runs tapsim with the default thresholds and with each threshold tightened 10x, and prints
+# per variant the mean and 95% CI of phi and <k> (grain-grain contacts, 2E/N) over the taps
+# after the transient, and the shift of each mean from the default run.
+#   scripts/equilibrium-study.sh [BUILD_DIR] [OUT_DIR]    (env: GAMMAS, TAPS, DISCARD)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$root/build}
+out=${2:-$root/results/equilibrium-study}
+gammas=${GAMMAS:-"2 4 10"}
+taps=${TAPS:-60}
+discard=${DISCARD:-20}
+mkdir -p "$out"
+db="$out/study.db"
+
+declare -A variant=(
+  [default]=""
+  [stable-steps-x10]="--stable-steps 20000"
+  [v-tol-div10]="--v-tol 1e-4"
+  [check-every-div10]="--check-every 10"
+)
+jobs=()
+for g in $gammas; do
+  for v in "${!variant[@]}"; do
+    # shellcheck disable=SC2086
+    "$build/apps/tapsim/tapsim" --db "$db" --gamma "$g" --taps "$taps" ${variant[$v]} -q \
+      > "$out/$v-$g.log" 2>&1 &
+    jobs+=($!)
+    # two at a time (2 cores)
+    if [ $(jobs -rp | wc -l) -ge 2 ]; then wait -n; fi
+  done
+done
+wait
+
+sqlite3 -header -column "$db" <<SQL
+WITH params AS (
+  SELECT run_id,
+         max(CASE WHEN name = 'stable-steps' THEN value END) AS stable_steps,
+         max(CASE WHEN name = 'v-tol' THEN value END) AS v_tol,
+         max(CASE WHEN name = 'check-every' THEN value END) AS check_every
+  FROM run_params GROUP BY run_id),
+per_snap AS (
+  SELECT s.run_id, s.gamma, s.phi, s.relax_time, s.flags,
+         2.0 * (SELECT count(*) FROM contacts c WHERE c.snapshot_id = s.snapshot_id AND c.j >= 0)
+             / s.n_particles AS k
+  FROM snapshots s WHERE s.seq > $discard),
+stats AS (
+  SELECT p.run_id, gamma, count(*) AS n, avg(phi) AS phi, avg(k) AS k,
+         1.96 * sqrt((sum(phi * phi) - count(*) * avg(phi) * avg(phi)) / (count(*) - 1)) / sqrt(count(*)) AS phi_ci,
+         1.96 * sqrt((sum(k * k) - count(*) * avg(k) * avg(k)) / (count(*) - 1)) / sqrt(count(*)) AS k_ci,
+         avg(relax_time) AS relax, max(relax_time) AS relax_max, sum(flags & 1) AS capped
+  FROM per_snap p GROUP BY p.run_id),
+labelled AS (
+  SELECT st.*, CASE WHEN stable_steps = '20000' THEN 'stable-steps x10'
+                    WHEN v_tol = '0.0001' THEN 'v-tol /10'
+                    WHEN check_every = '10' THEN 'check-every /10'
+                    ELSE 'default' END AS variant
+  FROM stats st JOIN params USING (run_id))
+SELECT l.gamma, l.variant, l.n,
+       printf('%.4f', l.phi) AS phi, printf('%.4f', l.phi_ci) AS phi_ci95,
+       printf('%+.4f', l.phi - d.phi) AS dphi,
+       printf('%.3f', l.k) AS k, printf('%.3f', l.k_ci) AS k_ci95,
+       printf('%+.3f', l.k - d.k) AS dk,
+       CASE WHEN abs(l.phi - d.phi) < d.phi_ci AND abs(l.k - d.k) < d.k_ci THEN 'yes' ELSE 'NO' END
+         AS within_ci,
+       printf('%.1f', l.relax) AS relax, printf('%.1f', l.relax_max) AS relax_max, l.capped
+FROM labelled l JOIN labelled d ON d.gamma = l.gamma AND d.variant = 'default'
+ORDER BY l.gamma, l.variant <> 'default', l.variant;
+SQL
