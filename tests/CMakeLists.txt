@@ -11,7 +11,8 @@ function(gn_add_test name)
     GN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     GN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GN_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # Cases are named <test binary>.<Suite>.<Case>, so `ctest -R dem_test` selects one suite.
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
 foreach(dir core dem store network apps)

@@ -14,6 +14,3 @@ gn_add_test(network_test
     json_report_test.cpp
     snapshot_analysis_test.cpp
   LIBS gn::network)
-# The discovered cases are named Suite.Case; this whole-binary entry makes `ctest -R network`
-# select the network suite.
-add_test(NAME network_test_all COMMAND network_test)
