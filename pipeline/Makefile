@@ -10,15 +10,22 @@ TAPSIM := $(BUILD)/apps/tapsim/tapsim
 
 include $(CURDIR)/quick.mk
 
-.PHONY: all setup build test test-sanitize quick quick-runs quick-summary clean-quick
+.PHONY: all setup configure build tools test test-sanitize quick quick-runs quick-summary clean-quick
 all: quick
 
 setup:
 	$(ROOT)/scripts/setup-deps.sh
 
-build: setup
+configure: setup
 	cmake -S $(ROOT) -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+
+# Everything, tests included.
+build: configure
 	cmake --build $(BUILD) -j $(JOBS)
+
+# Only the tools the presets run.
+tools: configure
+	cmake --build $(BUILD) -j $(JOBS) --target tapsim netan
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
@@ -32,16 +39,18 @@ test-sanitize: setup
 # ---- quick preset -------------------------------------------------------------------------
 QUICK_DB    := $(RESULTS)/quick.db
 QUICK_STAMP := $(RESULTS)/quick-runs
-QUICK_RUNS  := $(foreach g,$(GAMMAS),$(QUICK_STAMP)/gamma-$(g).done)
+# A stamp per run, named by its parameters, so changing TAPS, N or SEED starts new runs.
+RUN_TAG     := taps$(TAPS)-n$(N)-seed$(SEED)
+QUICK_RUNS  := $(foreach g,$(GAMMAS),$(QUICK_STAMP)/gamma$(g)-$(RUN_TAG).done)
 
-quick: build
+quick: tools
 	$(MAKE) -j $(JOBS) quick-runs
 	$(MAKE) quick-summary
 
 quick-runs: $(QUICK_RUNS)
 
 # One tapsim process per Gamma, all writing to one database; re-running resumes or skips.
-$(QUICK_STAMP)/gamma-%.done: $(TAPSIM) $(CURDIR)/quick.mk
+$(QUICK_STAMP)/gamma%-$(RUN_TAG).done: $(TAPSIM)
 	@mkdir -p $(QUICK_STAMP)
 	$(TAPSIM) --db $(QUICK_DB) --gamma $* --taps $(TAPS) --n $(N) --seed $(SEED) --progress-every 20
 	@touch $@

@@ -4,6 +4,7 @@
 .headers on
 SELECT r.run_id,
        s.gamma                                  AS gamma,
+       max(s.seq)                               AS taps,
        count(*)                                 AS n,
        printf('%.4f', avg(s.phi))               AS phi,
        printf('%.4f', 1.96 * sqrt((sum(s.phi * s.phi) - count(*) * avg(s.phi) * avg(s.phi))
