@@ -1,4 +1,11 @@
 # netan: network analysis of packings. main.cpp dispatches to one file per subcommand.
 gn_add_executable(netan
-  SOURCES main.cpp file_command.cpp
-  DEPS gn::network gn::app Boost::program_options fmt::fmt)
+  SOURCES
+    main.cpp
+    analyze_command.cpp
+    export_command.cpp
+    file_command.cpp
+    render_command.cpp
+    stored_packing.cpp
+    summary_command.cpp
+  DEPS gn::network gn::store gn::app Boost::program_options fmt::fmt Threads::Threads)

@@ -17,10 +17,26 @@ struct Command {
 
 /// `netan file`: analyse one packing given as CSV files, print JSON (file_command.cpp).
 int file_command(int argc, char** argv);
+/// `netan analyze`: analyse stored snapshots into the metric tables (analyze_command.cpp).
+int analyze_command(int argc, char** argv);
+/// `netan summary`: per-state means and 95% confidence intervals (summary_command.cpp).
+int summary_command(int argc, char** argv);
+/// `netan export`: one stored snapshot as CSV, extended XYZ or LAMMPS dumps (export_command.cpp).
+int export_command(int argc, char** argv);
+/// `netan render`: one stored snapshot as an SVG picture of its networks (render_command.cpp).
+int render_command(int argc, char** argv);
 
 /// Every subcommand, in the order `netan --help` lists them. To add one, declare its function
 /// above and append it here.
 inline constexpr Command kCommands[] = {
+    {"analyze", "analyse the stored snapshots of a results database into its metric tables",
+     analyze_command},
+    {"summary", "per-state means and 95% confidence intervals of the stored metrics",
+     summary_command},
+    {"export", "write one stored snapshot as CSV, extended XYZ or LAMMPS dump files",
+     export_command},
+    {"render", "draw one stored snapshot (grains, contact and force networks, polygons) as SVG",
+     render_command},
     {"file", "analyse one packing from CSV files (disks, contacts) and print JSON", file_command},
 };
 

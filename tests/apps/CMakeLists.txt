@@ -2,3 +2,7 @@
 gn_add_test(apps_test SOURCES tapsim_cli_test.cpp LIBS gn::store)
 target_compile_definitions(apps_test PRIVATE GN_TAPSIM="$<TARGET_FILE:tapsim>")
 add_dependencies(apps_test tapsim)
+gn_add_test(netan_cli_test SOURCES netan_cli_test.cpp LIBS gn::store gn::network)
+target_compile_definitions(netan_cli_test PRIVATE GN_TAPSIM="$<TARGET_FILE:tapsim>"
+  GN_NETAN="$<TARGET_FILE:netan>")
+add_dependencies(netan_cli_test tapsim netan)

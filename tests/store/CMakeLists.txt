@@ -1,1 +1,2 @@
-gn_add_test(store_test SOURCES database_test.cpp snapshot_store_test.cpp LIBS gn::store)
+gn_add_test(store_test SOURCES database_test.cpp snapshot_store_test.cpp metric_store_test.cpp
+  LIBS gn::store)

@@ -1,0 +1,296 @@
+// netan analyze: every stored snapshot not yet analysed with these parameters -> metric tables.
+//
+// Parallelism: each worker thread has its own read-only connection (WAL lets readers run beside
+// the writer), takes the next snapshot index from an atomic counter, and leaves its result in
+// that snapshot's slot. The main thread writes the slots strictly in snapshot-id order, several
+// finished snapshots per transaction, so the rows (and which snapshots are stored when an error
+// stops the run) do not depend on the number of jobs. Rejected: one transaction per snapshot
+// (an fsync each, ~1000/s at best) and reading everything first (memory grows with the run).
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <atomic>
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "commands.hpp"
+#include "gn/app/progress.hpp"
+#include "gn/core/error.hpp"
+#include "gn/core/version.hpp"
+#include "gn/network/force_networks.hpp"
+#include "gn/network/snapshot_analysis.hpp"
+#include "gn/store/metric_store.hpp"
+#include "gn/store/run_store.hpp"
+#include "gn/store/snapshot_store.hpp"
+#include "stored_packing.hpp"
+
+namespace po = boost::program_options;
+
+namespace gn::netan {
+namespace {
+
+/// What identifies an analysis: regions, f* grid and histogram bin width.
+struct AnalysisParams {
+  RegionSpec contact;
+  RegionSpec force;
+  std::vector<double> fstars;  ///< sorted, distinct
+  double bin_width = 0.1;
+
+  /// "bin_width=W;contact_region=R;force_region=R;fstar=a,b,..." (shortest round-trip doubles),
+  /// so two spellings of one grid ("0:1:0.5", "0,0.5,1") are one analysis.
+  [[nodiscard]] std::string key() const {
+    return fmt::format("bin_width={};contact_region={};force_region={};fstar={}", bin_width,
+                       contact.key(), force.key(), fmt::join(fstars, ","));
+  }
+
+  [[nodiscard]] network::AnalysisConfig config_for(const store::Snapshot& s) const {
+    network::AnalysisConfig c;
+    c.contact_region = contact.resolve(s);
+    c.force_region = force.resolve(s);
+    c.fstars = fstars;
+    c.histogram_bin_width = bin_width;
+    return c;
+  }
+};
+
+void append_polygons(std::vector<store::PolygonCountRow>& out, double fstar,
+                     const network::PolygonCounts& counts) {
+  for (const auto& [sides, stat] : counts.by_size) {
+    if (stat.count > 0) out.push_back({fstar, sides, stat.count, stat.mean_fn});
+  }
+}
+
+store::SnapshotMetrics to_rows(const network::SnapshotReport& r, std::int64_t snapshot_id,
+                               std::int64_t analysis_id) {
+  store::SnapshotMetrics m;
+  m.snapshot_id = snapshot_id;
+  m.analysis_id = analysis_id;
+  const network::NetworkMetrics& c = r.contact;
+  m.network = {c.n_nodes,
+               c.n_edges,
+               c.mean_degree,
+               c.n_components,
+               c.giant_size,
+               static_cast<std::int64_t>(c.paths.sum_dist),
+               static_cast<std::int64_t>(c.paths.n_pairs),
+               c.paths.mean_path(),
+               c.paths.diameter,
+               r.mean_fn,
+               r.sigma(0, 0),
+               r.sigma(0, 1),
+               r.sigma(1, 0),
+               r.sigma(1, 1),
+               r.sigma.trace()};
+  append_polygons(m.polygons, store::kContactNetworkFstar, r.polygons);
+  for (const network::ForceNetworkRow& f : r.force_networks) {
+    append_polygons(m.polygons, f.fstar, f.polygons);
+    m.force_networks.push_back({f.fstar, f.threshold, f.n_edges, f.n_nodes, f.giant_size,
+                                f.n_clusters, static_cast<std::int64_t>(f.paths.sum_dist),
+                                static_cast<std::int64_t>(f.paths.n_pairs), f.paths.mean_path(),
+                                f.paths.diameter});
+  }
+  const network::Histogram& h = r.fn_histogram;
+  for (std::size_t k = 0; k < h.counts.size(); ++k) {
+    const double kd = static_cast<double>(k);
+    m.histogram.push_back({static_cast<std::int64_t>(k), kd * h.bin_width, (kd + 1.0) * h.bin_width,
+                           h.counts[k], h.density(k)});
+  }
+  return m;
+}
+
+/// One snapshot's outcome: its rows, or the error that stopped its analysis.
+struct Slot {
+  bool done = false;
+  std::optional<store::SnapshotMetrics> metrics;
+  std::string error;
+};
+
+/// Analyses `ids` with `jobs` threads and writes them in id order; throws RuntimeError naming
+/// the first snapshot that fails (the snapshots before it stay stored). Returns the count written.
+std::size_t analyze_all(store::Database& db, const std::vector<std::int64_t>& ids,
+                        const AnalysisParams& params, std::int64_t analysis_id, int jobs,
+                        bool quiet) {
+  constexpr std::size_t kMaxBatch = 256;
+  constexpr auto kMaxCommitDelay = std::chrono::milliseconds(500);
+  const std::size_t n = ids.size();
+  std::vector<Slot> slots(n);
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+
+  // Connections are opened here so that an open failure is reported by the main thread.
+  std::vector<std::unique_ptr<store::Database>> readers;
+  for (int t = 0; t < jobs; ++t)
+    readers.push_back(std::make_unique<store::Database>(db.path(), store::OpenMode::ReadOnly));
+
+  auto work = [&](store::Database& reader) {
+    store::SnapshotStore snapshots(reader);
+    for (std::size_t k = next++; k < n && !stop; k = next++) {
+      Slot slot;
+      try {
+        const store::Snapshot s = snapshots.read(ids[k]);
+        const network::Packing packing = packing_from_snapshot(s);
+        network::SnapshotAnalysis analysis(packing, params.config_for(s));
+        analysis.run();
+        slot.metrics = to_rows(analysis.report(), ids[k], analysis_id);
+      } catch (const std::exception& e) {
+        slot.error = e.what();
+      }
+      slot.done = true;
+      {
+        const std::lock_guard lock(mutex);
+        slots[k] = std::move(slot);
+      }
+      ready.notify_all();
+    }
+  };
+  std::vector<std::jthread> threads;
+  for (int t = 0; t < jobs; ++t) threads.emplace_back(work, std::ref(*readers[t]));
+  struct StopOnExit {  // destroyed before `threads`: workers stop, then are joined
+    std::atomic<bool>& flag;
+    ~StopOnExit() { flag = true; }
+  } stop_on_exit{stop};
+
+  store::MetricStore metrics(db);
+  app::Progress progress("snapshots", 0, static_cast<std::int64_t>(n), 2.0, quiet);
+  std::size_t written = 0;
+  auto last_commit = std::chrono::steady_clock::now();
+  while (written < n) {
+    std::vector<store::SnapshotMetrics> batch;
+    bool failed = false;
+    {
+      std::unique_lock lock(mutex);
+      for (;;) {
+        std::size_t k = written + batch.size();
+        while (k < n && slots[k].done && slots[k].error.empty() && batch.size() < kMaxBatch) {
+          batch.push_back(std::move(*slots[k].metrics));
+          slots[k].metrics.reset();
+          ++k;
+        }
+        failed = k < n && slots[k].done && !slots[k].error.empty();
+        const bool due = std::chrono::steady_clock::now() - last_commit >= kMaxCommitDelay;
+        if (k == n || failed || batch.size() >= kMaxBatch || (due && !batch.empty())) break;
+        ready.wait_for(lock, std::chrono::milliseconds(50));
+      }
+    }
+    if (!batch.empty()) {
+      metrics.write(batch);
+      written += batch.size();
+      last_commit = std::chrono::steady_clock::now();
+      progress.update(static_cast<std::int64_t>(written),
+                      fmt::format("(last snapshot {})", ids[written - 1]));
+    }
+    if (failed) {  // slots[written] is the failed snapshot
+      runtime_error("snapshot {}: {} ({} earlier snapshots of this call are stored)", ids[written],
+                    slots[written].error, written);
+    }
+  }
+  return written;
+}
+
+}  // namespace
+
+int analyze_command(int argc, char** argv) {
+  std::string db_path = "results.db";
+  std::int64_t run_id = 0;
+  std::string fstar = "0:3:0.1";
+  double bin_width = 0.1;
+  std::string contact_region = "whole";
+  std::string force_region = "force-slab";
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  po::options_description opts("netan analyze options");
+  opts.add_options()("help,h", "show this help and exit")(
+      "db", po::value(&db_path)->default_value(db_path), "results database (must exist)")(
+      "run", po::value(&run_id), "analyse only this run (default: every run)")(
+      "fstar", po::value(&fstar)->default_value(fstar),
+      "force thresholds f* (relative to <F_n>): START:STOP:STEP or a list a,b,c")(
+      "bin-width", po::value(&bin_width)->default_value(bin_width),
+      "P(f_n) histogram bin width, in units of <F_n>")(
+      "contact-region", po::value(&contact_region)->default_value(contact_region),
+      "region of the contact-network metrics: whole, phi-slab, force-slab or Y0:Y1")(
+      "force-region", po::value(&force_region)->default_value(force_region),
+      "region of the force metrics (force networks, P(f_n), Sigma): as --contact-region; "
+      "force-slab is 10 d high centred 10 d above the floor")(
+      "jobs,j", po::value(&jobs)->default_value(jobs), "analysis threads")("quiet,q",
+                                                                           "no progress lines");
+  po::variables_map vm;
+  po::store(po::parse_command_line(argc, argv, opts), vm);
+  if (vm.count("help")) {
+    fmt::print(
+        "Usage: netan analyze --db FILE [--run ID] [--fstar SPEC] [--bin-width W]\n"
+        "                     [--contact-region R] [--force-region R] [--jobs N]\n"
+        "Analyses every stored snapshot not yet analysed with these parameters and writes the\n"
+        "metric tables (see docs/network.md). Periodic snapshots always use the whole box.\n\n");
+    std::cout << opts << '\n';
+    return 0;
+  }
+  po::notify(vm);
+
+  // Everything is checked before the database is opened: bad input leaves it untouched.
+  AnalysisParams params;
+  params.contact = RegionSpec::parse(contact_region, "--contact-region");
+  params.force = RegionSpec::parse(force_region, "--force-region");
+  params.fstars = network::parse_fstar_spec(fstar);
+  std::sort(params.fstars.begin(), params.fstars.end());
+  params.fstars.erase(std::unique(params.fstars.begin(), params.fstars.end()), params.fstars.end());
+  if (!(bin_width > 0.0 && std::isfinite(bin_width)))
+    usage_error("--bin-width {}: must be a finite number > 0", bin_width);
+  params.bin_width = bin_width;
+  if (jobs < 1) usage_error("--jobs {}: must be >= 1", jobs);
+  if (!std::filesystem::exists(db_path)) usage_error("database '{}' does not exist", db_path);
+  const bool quiet = vm.count("quiet") > 0;
+
+  store::Database db(db_path, store::OpenMode::ReadWrite);
+  std::optional<std::int64_t> run;
+  if (vm.count("run")) {
+    if (!store::RunStore(db).get(run_id))
+      usage_error("database '{}' has no run {}", db_path, run_id);
+    run = run_id;
+  }
+  store::MetricStore metrics(db);
+  const std::string key = params.key();
+  std::optional<store::AnalysisRecord> analysis = metrics.find_analysis(key);
+  // A new analysis is recorded only when there is something to analyse.
+  const std::vector<std::int64_t> pending =
+      metrics.pending_snapshots(analysis ? analysis->analysis_id : 0, run);
+  if (pending.empty()) {
+    if (analysis) {
+      fmt::print(stderr, "nothing to do: every snapshot{} already has analysis {} ({})\n",
+                 run ? fmt::format(" of run {}", *run) : "", analysis->analysis_id, key);
+    } else {
+      fmt::print(stderr, "nothing to do: no snapshots{}\n",
+                 run ? fmt::format(" in run {}", *run) : "");
+    }
+    return 0;
+  }
+  if (!analysis) analysis = metrics.ensure_analysis(key, std::string(code_version()));
+  if (!quiet) {
+    fmt::print(stderr, "analysis {} ({}): {} snapshots to analyse with {} jobs\n",
+               analysis->analysis_id, key, pending.size(), jobs);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const int threads = static_cast<int>(std::min<std::size_t>(jobs, pending.size()));
+  const std::size_t done = analyze_all(db, pending, params, analysis->analysis_id, threads, quiet);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!quiet) {
+    fmt::print(stderr, "analysed {} snapshots in {:.3g} s ({:.4g} snapshots/s), analysis {}\n",
+               done, seconds, seconds > 0 ? static_cast<double>(done) / seconds : 0.0,
+               analysis->analysis_id);
+  }
+  return 0;
+}
+
+}  // namespace gn::netan

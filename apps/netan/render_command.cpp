@@ -1,0 +1,5 @@
+#include "commands.hpp"
+#include "gn/core/error.hpp"
+namespace gn::netan {
+int render_command(int, char**) { usage_error("not yet"); }
+}  // namespace gn::netan

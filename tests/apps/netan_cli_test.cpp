@@ -1,0 +1,417 @@
+// netan on results databases as a user runs it: analyze (idempotence, jobs, exact values on a
+// hand-made snapshot, bad input), summary, export (round trip through netan file), render.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include "gn/network/json_report.hpp"
+#include "gn/network/snapshot_analysis.hpp"
+#include "gn/store/database.hpp"
+#include "gn/store/metric_store.hpp"
+#include "gn/store/run_store.hpp"
+#include "gn/store/snapshot_store.hpp"
+#include "process.hpp"
+
+namespace gn {
+namespace {
+
+using testing::run_process;
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "gn-netan-XXXXXX").string();
+    path_ = mkdtemp(tmpl.data());
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+std::string bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+int count_lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
+
+testing::ProcessResult netan(const TempDir& dir, std::vector<std::string> args) {
+  args.insert(args.begin(), GN_NETAN);
+  return run_process(args, dir.file("netan"));
+}
+
+/// A tapped bed of 24 grains, 8 taps (9 snapshots), made once and copied by each test.
+class NetanDb : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    shared_ = new TempDir;
+    const auto r = run_process({GN_TAPSIM, "--db", shared_->file("bed.db"), "--n", "24", "--width",
+                                "4.39", "--gamma", "4", "--taps", "8", "-q"},
+                               shared_->file("tapsim"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  static void TearDownTestSuite() {
+    delete shared_;
+    shared_ = nullptr;
+  }
+  /// A fresh copy of the shared bed in this test's directory.
+  std::string copy_of_bed(const std::string& name = "bed.db") const {
+    const std::string path = dir_.file(name);
+    std::filesystem::copy_file(shared_->file("bed.db"), path);
+    return path;
+  }
+  static TempDir* shared_;
+  TempDir dir_;
+};
+TempDir* NetanDb::shared_ = nullptr;
+
+std::int64_t count_rows(const std::string& db_path, const std::string& sql) {
+  store::Database db(db_path, store::OpenMode::ReadOnly);
+  store::Statement st(db, sql);
+  EXPECT_TRUE(st.step());
+  return st.column_int(0);
+}
+
+std::vector<std::int64_t> snapshot_ids(store::Database& db) {
+  store::Statement st(db, "SELECT snapshot_id FROM snapshots ORDER BY snapshot_id");
+  std::vector<std::int64_t> ids;
+  while (st.step()) ids.push_back(st.column_int(0));
+  return ids;
+}
+
+// --- analyze -------------------------------------------------------------------------------
+
+TEST_F(NetanDb, AnalyzeTwiceIsANoOpAndNewParametersMakeASecondAnalysis) {
+  const std::string db = copy_of_bed();
+  auto r = netan(dir_, {"analyze", "--db", db, "--jobs", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM network_metrics"), 9);
+  // 31 thresholds per snapshot, one row each.
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM force_networks"), 9 * 31);
+  const std::int64_t polygons = count_rows(db, "SELECT count(*) FROM polygon_counts");
+  const std::int64_t bins = count_rows(db, "SELECT count(*) FROM force_histograms");
+  const std::string before = bytes_of(db);
+
+  r = netan(dir_, {"analyze", "--db", db});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("nothing to do"), std::string::npos) << r.err;
+  EXPECT_EQ(bytes_of(db), before);
+  r = netan(dir_, {"analyze", "--db", db, "--fstar", "0:30:1", "--bin-width", "0.5"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM analyses"), 2);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM network_metrics WHERE analysis_id = 1"), 9);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM network_metrics WHERE analysis_id = 2"), 9);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM polygon_counts WHERE analysis_id = 1"), polygons);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM force_histograms WHERE analysis_id = 1"), bins);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM force_networks WHERE analysis_id = 2"), 9 * 31);
+
+  // The same grid spelt differently (a reversed list) is the same analysis.
+  r = netan(dir_, {"analyze", "--db", db, "--fstar",
+                   "30,29,28,27,26,25,24,23,22,21,20,19,18,"
+                   "17,16,15,14,13,12,11,10,9,8,7,6,5,4,3,2,1,0",
+                   "--bin-width", "0.5"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("nothing to do"), std::string::npos) << r.err;
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM analyses"), 2);
+}
+
+TEST_F(NetanDb, AnalyzeOneRunThenTheRestCompletesWithoutDuplicates) {
+  const std::string db = copy_of_bed();
+  // A second run in the same database.
+  auto r = run_process(
+      {GN_TAPSIM, "--db", db, "--n", "24", "--width", "4.39", "--gamma", "2", "--taps", "2", "-q"},
+      dir_.file("tapsim2"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = netan(dir_, {"analyze", "--db", db, "--run", "2", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM network_metrics"), 3);
+  EXPECT_EQ(count_rows(db,
+                       "SELECT count(*) FROM network_metrics JOIN snapshots USING "
+                       "(snapshot_id) WHERE run_id = 2"),
+            3);
+  r = netan(dir_, {"analyze", "--db", db, "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM network_metrics"), 12);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM analyses"), 1);
+}
+
+TEST_F(NetanDb, ResultsDoNotDependOnTheNumberOfJobs) {
+  const std::string db1 = copy_of_bed("j1.db"), db2 = copy_of_bed("j2.db");
+  ASSERT_EQ(netan(dir_, {"analyze", "--db", db1, "--jobs", "1", "-q"}).exit_code, 0);
+  ASSERT_EQ(netan(dir_, {"analyze", "--db", db2, "--jobs", "2", "-q"}).exit_code, 0);
+  store::Database a(db1, store::OpenMode::ReadOnly), b(db2, store::OpenMode::ReadOnly);
+  store::MetricStore ma(a), mb(b);
+  const auto ids = snapshot_ids(a);
+  ASSERT_EQ(ids.size(), 9u);
+  for (std::int64_t id : ids) {
+    const auto ra = ma.read(id, 1), rb = mb.read(id, 1);
+    ASSERT_TRUE(ra.has_value() && rb.has_value()) << id;
+    EXPECT_EQ(*ra, *rb) << "snapshot " << id;  // every row, every double bit for bit
+    EXPECT_EQ(ra->force_networks.size(), 31u);
+  }
+}
+
+/// A hexagon of 7 touching grains (centre + 6 around) at height 10, spokes carrying F_n = 2,
+/// rim contacts F_n = 1, plus a floor contact of grain 1 with F_n = 3 (not an edge, but in Sigma).
+store::Snapshot hexagon_snapshot(std::int64_t run) {
+  store::Snapshot s;
+  s.meta.run_id = run;
+  s.meta.seq = 1;
+  s.meta.gamma = 1.0;
+  s.meta.phi = 0.8;
+  s.meta.n_particles = 7;
+  s.meta.box_width = 4.0;
+  s.meta.column_height = 11.0;
+  const double cx = 2.0, cy = 10.0;
+  s.particles.push_back({0, cx, cy, 0.5, 0, 0, 0, 0, 0, 0, 0});
+  for (int k = 0; k < 6; ++k) {
+    const double a = k * std::numbers::pi / 3.0;
+    s.particles.push_back({k + 1, cx + std::cos(a), cy + std::sin(a), 0.5, 0, 0, 0, 0, 0, 0, 0});
+  }
+  auto contact = [&](int i, int j, double fn) {
+    const auto& p = s.particles[i];
+    const auto& q = s.particles[j];
+    s.contacts.push_back({i, j, fn, 0.0, 0.0, 0.5 * (p.x + q.x), 0.5 * (p.y + q.y)});
+  };
+  for (int k = 1; k <= 6; ++k) contact(0, k, 2.0);
+  for (int k = 1; k <= 6; ++k) contact(std::min(k, k % 6 + 1), std::max(k, k % 6 + 1), 1.0);
+  const auto& g = s.particles[1];
+  s.contacts.push_back({1, -1, 3.0, 0.0, 0.0, g.x, g.y - 0.5});
+  s.meta.n_contacts = static_cast<std::int64_t>(s.contacts.size());
+  return s;
+}
+
+TEST(NetanAnalyze, HexagonMatchesAnIndependentComputation) {
+  TempDir dir;
+  const std::string path = dir.file("hex.db");
+  store::Snapshot hex;
+  std::int64_t id = 0;
+  {
+    store::Database db(path, store::OpenMode::ReadWrite);
+    const auto run = store::RunStore(db).create("tapsim", 1, "test", {});
+    hex = hexagon_snapshot(run);
+    id = store::SnapshotStore(db).write(hex);
+  }
+  const auto r = netan(dir, {"analyze", "--db", path, "--fstar", "0,1", "--jobs", "1"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  store::Database db(path, store::OpenMode::ReadOnly);
+  const auto m = store::MetricStore(db).read(id, 1);
+  ASSERT_TRUE(m.has_value());
+  const store::NetworkMetricsRow& n = m->network;
+  EXPECT_EQ(n.n_nodes, 7);
+  EXPECT_EQ(n.n_edges, 12);  // the floor contact is not an edge
+  EXPECT_EQ(n.mean_degree, 24.0 / 7.0);
+  EXPECT_EQ(n.n_components, 1);
+  EXPECT_EQ(n.giant_size, 7);
+  // 12 pairs at distance 1, the other 9 rim pairs at distance 2 through the centre.
+  EXPECT_EQ(n.sum_dist, 12 + 9 * 2);
+  EXPECT_EQ(n.n_pairs, 21);
+  EXPECT_EQ(n.mean_path, 30.0 / 21.0);
+  EXPECT_EQ(n.diameter, 2);
+  EXPECT_EQ(n.mean_fn, 18.0 / 12.0);  // the hexagon is in the default force slab 5..15
+
+  // Sigma from its definition: each grain of the region, each of its contacts, r (x) F.
+  double sxx = 0, sxy = 0, syx = 0, syy = 0;
+  for (const store::ContactRow& c : hex.contacts) {
+    for (const std::int64_t g : {c.i, c.j}) {
+      if (g < 0) continue;
+      const auto& p = hex.particles[g];
+      // n from j (or the wall) to i; the force on i is fn n, on j -fn n.
+      double nx, ny;
+      if (c.j >= 0) {
+        nx = hex.particles[c.i].x - hex.particles[c.j].x;
+        ny = hex.particles[c.i].y - hex.particles[c.j].y;
+      } else {
+        nx = p.x - c.cx;
+        ny = p.y - c.cy;
+      }
+      const double len = std::hypot(nx, ny);
+      const double sign = g == c.i ? 1.0 : -1.0;
+      const double fx = sign * c.fn * nx / len, fy = sign * c.fn * ny / len;
+      const double rx = c.cx - p.x, ry = c.cy - p.y;
+      sxx += rx * fx;
+      sxy += rx * fy;
+      syx += ry * fx;
+      syy += ry * fy;
+    }
+  }
+  EXPECT_NEAR(n.sigma_xx, sxx, 1e-12);
+  EXPECT_NEAR(n.sigma_xy, sxy, 1e-12);
+  EXPECT_NEAR(n.sigma_yx, syx, 1e-12);
+  EXPECT_NEAR(n.sigma_yy, syy, 1e-12);
+  EXPECT_NEAR(n.sigma_trace, -(6 * 2.0 + 6 * 1.0) - 1.5, 1e-12);  // -sum fn |r|, |r| = 1/2
+  EXPECT_EQ(n.sigma_trace, n.sigma_xx + n.sigma_yy);
+
+  // Polygons: 6 triangles, each with two spokes and one rim edge.
+  std::vector<store::PolygonCountRow> contact_polys, star_polys;
+  for (const auto& p : m->polygons) {
+    if (p.fstar == store::kContactNetworkFstar) contact_polys.push_back(p);
+    if (p.fstar == 1.0) star_polys.push_back(p);
+  }
+  ASSERT_EQ(contact_polys.size(), 1u);
+  EXPECT_EQ(contact_polys[0].sides, 3);
+  EXPECT_EQ(contact_polys[0].count, 6);
+  EXPECT_NEAR(contact_polys[0].mean_fn, 5.0 / 3.0, 1e-15);
+  EXPECT_TRUE(star_polys.empty());  // at f* = 1 only the spokes (2 > 1.5) remain: a star
+
+  ASSERT_EQ(m->force_networks.size(), 2u);
+  const auto& f0 = m->force_networks[0];
+  EXPECT_EQ(f0.fstar, 0.0);
+  EXPECT_EQ(f0.n_edges, 12);
+  EXPECT_EQ(f0.sum_dist, 30);
+  const auto& f1 = m->force_networks[1];
+  EXPECT_EQ(f1.fstar, 1.0);
+  EXPECT_EQ(f1.threshold, 1.5);
+  EXPECT_EQ(f1.n_edges, 6);
+  EXPECT_EQ(f1.n_nodes, 7);
+  EXPECT_EQ(f1.giant_size, 7);
+  EXPECT_EQ(f1.n_clusters, 1);
+  EXPECT_EQ(f1.sum_dist, 6 * 1 + 15 * 2);  // star: centre-leaf pairs 1, leaf-leaf pairs 2
+  EXPECT_EQ(f1.n_pairs, 21);
+  EXPECT_EQ(f1.diameter, 2);
+
+  // P(f_n): f_n = 2/1.5 (6 contacts) and 1/1.5 (6 contacts), bins of 0.1.
+  std::int64_t total = 0;
+  for (const auto& h : m->histogram) {
+    total += h.count;
+    if (h.count > 0) {
+      EXPECT_TRUE(h.bin == 6 || h.bin == 13) << h.bin;
+      EXPECT_EQ(h.count, 6);
+      EXPECT_NEAR(h.density, 6.0 / (12 * 0.1), 1e-12);
+    }
+  }
+  EXPECT_EQ(total, 12);
+  EXPECT_EQ(m->histogram.back().bin, 13);
+}
+
+TEST(NetanAnalyze, ASlabRegionKeepsOnlyTheGrainsWhoseCentresLieInIt) {
+  TempDir dir;
+  const std::string path = dir.file("hex.db");
+  {
+    store::Database db(path, store::OpenMode::ReadWrite);
+    const auto run = store::RunStore(db).create("tapsim", 1, "test", {});
+    store::SnapshotStore(db).write(hexagon_snapshot(run));
+  }
+  // y in [9.5, 10.5]: the centre and grains 1 and 4 (on the x axis) — a path of 3 nodes.
+  const auto r = netan(dir, {"analyze", "--db", path, "--fstar", "0", "--contact-region",
+                             "9.5:10.5", "--force-region", "20:30", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_rows(path, "SELECT n_nodes FROM network_metrics"), 3);
+  EXPECT_EQ(count_rows(path, "SELECT n_edges FROM network_metrics"), 2);
+  EXPECT_EQ(count_rows(path, "SELECT diameter FROM network_metrics"), 2);
+  EXPECT_EQ(count_rows(path,
+                       "SELECT count(*) FROM network_metrics WHERE mean_fn = 0 AND"
+                       " sigma_trace = 0"),
+            1);  // nothing in the force region
+}
+
+TEST(NetanAnalyze, AnEulerViolationFailsNamingTheSnapshotAndKeepsEarlierOnes) {
+  TempDir dir;
+  const std::string path = dir.file("bad.db");
+  std::int64_t bad = 0;
+  {
+    store::Database db(path, store::OpenMode::ReadWrite);
+    const auto run = store::RunStore(db).create("tapsim", 1, "test", {});
+    store::SnapshotStore snaps(db);
+    snaps.write(hexagon_snapshot(run));
+    // Two crossing contacts: a square's diagonals, 0-2 and 1-3, plus its sides.
+    store::Snapshot s;
+    s.meta.run_id = run;
+    s.meta.seq = 2;
+    s.meta.n_particles = 4;
+    s.meta.box_width = 4.0;
+    s.particles = {{0, 1, 1, 0.75, 0, 0, 0, 0, 0, 0, 0},
+                   {1, 2, 1, 0.75, 0, 0, 0, 0, 0, 0, 0},
+                   {2, 2, 2, 0.75, 0, 0, 0, 0, 0, 0, 0},
+                   {3, 1, 2, 0.75, 0, 0, 0, 0, 0, 0, 0}};
+    for (auto [i, j] : {std::pair{0, 1}, {1, 2}, {2, 3}, {0, 3}, {0, 2}, {1, 3}})
+      s.contacts.push_back({i, j, 1.0, 0.0, 0.0, 0.0, 0.0});
+    s.meta.n_contacts = 6;
+    bad = snaps.write(s);
+  }
+  const auto r = netan(dir, {"analyze", "--db", path, "--fstar", "0", "--jobs", "2", "-q"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find(fmt::format("snapshot {}", bad)), std::string::npos) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_EQ(count_rows(path, "SELECT count(*) FROM network_metrics"), 1);
+}
+
+struct BadInput {
+  std::vector<std::string> args;  ///< after "netan"; "DB" is replaced by the database path
+  std::string mentions;
+};
+
+void PrintTo(const BadInput& b, std::ostream* os) {
+  for (const auto& a : b.args) *os << a << ' ';
+}
+
+class NetanBadInput : public NetanDb, public ::testing::WithParamInterface<BadInput> {};
+
+TEST_P(NetanBadInput, ExitsTwoWithOneLineAndLeavesTheDatabaseUnchanged) {
+  const std::string db = copy_of_bed();
+  ASSERT_EQ(netan(dir_, {"analyze", "--db", db, "--fstar", "0,1", "-q"}).exit_code, 0);
+  const std::string before = bytes_of(db);
+  std::vector<std::string> args = GetParam().args;
+  for (auto& a : args) {
+    if (a == "DB") a = db;
+  }
+  const auto r = netan(dir_, args);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(GetParam().mentions), std::string::npos) << r.err;
+  EXPECT_EQ(bytes_of(db), before);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Analyze, NetanBadInput,
+    ::testing::Values(BadInput{{"analyze", "--db", "DB", "--run", "99"}, "run 99"},
+                      BadInput{{"analyze", "--db", "DB", "--fstar", "0:x"}, "0:x"},
+                      BadInput{{"analyze", "--db", "DB", "--fstar", "-1"}, "-1"},
+                      BadInput{{"analyze", "--db", "DB", "--bin-width", "0"}, "--bin-width"},
+                      BadInput{{"analyze", "--db", "DB", "--jobs", "0"}, "--jobs"},
+                      BadInput{{"analyze", "--db", "DB", "--contact-region", "3:1"}, "3:1"},
+                      BadInput{{"analyze", "--db", "DB", "--force-region", "top"}, "top"},
+                      BadInput{{"analyze", "--db", "DB", "--bogus"}, "bogus"}));
+
+TEST(NetanAnalyze, MissingForeignAndNewerDatabasesExitTwoUnchanged) {
+  TempDir dir;
+  const std::string missing = dir.file("missing.db");
+  auto r = netan(dir, {"analyze", "--db", missing});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(missing));
+
+  const std::string text = dir.file("notes.db");
+  std::ofstream(text) << "not a database\n";
+  r = netan(dir, {"analyze", "--db", text});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(bytes_of(text), "not a database\n");
+
+  const std::string newer = dir.file("newer.db");
+  {
+    store::Database db(newer, store::OpenMode::ReadWrite);
+    db.exec("PRAGMA user_version = 99");
+  }
+  const std::string before = bytes_of(newer);
+  r = netan(dir, {"analyze", "--db", newer});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("newer"), std::string::npos) << r.err;
+  EXPECT_EQ(bytes_of(newer), before);
+}
+
+}  // namespace
+}  // namespace gn

@@ -1,0 +1,194 @@
+// Analyses and metric rows: exact round trips, pending snapshots, atomic batches, cascades,
+// migration of a version-1 database.
+#include "gn/store/metric_store.hpp"
+
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <fstream>
+#include <iterator>
+
+#include "gn/core/error.hpp"
+#include "gn/store/run_store.hpp"
+#include "gn/store/snapshot_store.hpp"
+#include "store_test_support.hpp"
+
+namespace gn::store {
+namespace {
+
+using testing::TempDir;
+
+std::int64_t add_snapshot(Database& db, std::int64_t run, std::int64_t seq) {
+  Snapshot s;
+  s.meta.run_id = run;
+  s.meta.seq = seq;
+  s.meta.n_particles = 1;
+  s.meta.box_width = 3.0;
+  s.particles = {{0, 1.0, 0.5, 0.5, 0, 0, 0, 0, 0, 0, 0}};
+  return SnapshotStore(db).write(s);
+}
+
+SnapshotMetrics sample_metrics(std::int64_t snapshot, std::int64_t analysis) {
+  SnapshotMetrics m;
+  m.snapshot_id = snapshot;
+  m.analysis_id = analysis;
+  const double third = 1.0 / 3.0;
+  m.network = {7, 12,  24.0 / 7.0,   1,     7,      30,    21,           30.0 / 21.0,
+               2, 1.5, -9.0 + third, 1e-17, -2e-17, -10.5, -19.5 + third};
+  m.polygons = {
+      {kContactNetworkFstar, 3, 6, 5.0 / 3.0}, {0.0, 3, 6, 5.0 / 3.0}, {0.5, 9, 1, third}};
+  m.force_networks = {{0.0, 0.0, 12, 7, 7, 1, 30, 21, 30.0 / 21.0, 2},
+                      {0.5, 0.75, 6, 7, 7, 1, 36, 21, 36.0 / 21.0, 2}};
+  m.histogram = {{0, 0.0, 0.1, 0, 0.0}, {6, 0.6000000000000001, 0.7000000000000001, 6, 5.0}};
+  return m;
+}
+
+TEST(MetricStore, RoundTripIsExact) {
+  TempDir dir;
+  Database db(dir.file("r.db"), OpenMode::ReadWrite);
+  const auto run = RunStore(db).create("tapsim", 1, "test", {});
+  const auto snap = add_snapshot(db, run, 0);
+  MetricStore store(db);
+  const AnalysisRecord a = store.ensure_analysis("fstar=0,0.5", "v1");
+  const SnapshotMetrics in = sample_metrics(snap, a.analysis_id);
+  store.write({in});
+  const auto out = store.read(snap, a.analysis_id);
+  ASSERT_TRUE(out.has_value());
+  // operator== compares every field; doubles must come back bit for bit.
+  EXPECT_EQ(*out, in);
+  EXPECT_FALSE(store.read(snap, a.analysis_id + 1).has_value());
+}
+
+TEST(MetricStore, AnalysesAreIdentifiedByTheirKey) {
+  TempDir dir;
+  Database db(dir.file("r.db"), OpenMode::ReadWrite);
+  MetricStore store(db);
+  const AnalysisRecord a = store.ensure_analysis("k=1", "v1");
+  const AnalysisRecord again = store.ensure_analysis("k=1", "v2");
+  const AnalysisRecord b = store.ensure_analysis("k=2", "v1");
+  EXPECT_EQ(again.analysis_id, a.analysis_id);
+  EXPECT_EQ(again.code_version, "v1");  // the existing record, not a new one
+  EXPECT_NE(b.analysis_id, a.analysis_id);
+  EXPECT_EQ(store.analyses().size(), 2u);
+  ASSERT_TRUE(store.find_analysis("k=2").has_value());
+  EXPECT_EQ(store.find_analysis("k=2")->analysis_id, b.analysis_id);
+  EXPECT_FALSE(store.find_analysis("k=3").has_value());
+}
+
+TEST(MetricStore, PendingSnapshotsAreThoseWithoutMetricsOfThisAnalysis) {
+  TempDir dir;
+  Database db(dir.file("r.db"), OpenMode::ReadWrite);
+  RunStore runs(db);
+  const auto r1 = runs.create("tapsim", 1, "test", {{"gamma", "1"}});
+  const auto r2 = runs.create("tapsim", 2, "test", {{"gamma", "2"}});
+  const auto s10 = add_snapshot(db, r1, 0), s11 = add_snapshot(db, r1, 1);
+  const auto s20 = add_snapshot(db, r2, 0);
+  MetricStore store(db);
+  const auto a = store.ensure_analysis("a", "v").analysis_id;
+  const auto b = store.ensure_analysis("b", "v").analysis_id;
+  store.write({sample_metrics(s11, a)});
+  EXPECT_EQ(store.pending_snapshots(a, std::nullopt), (std::vector<std::int64_t>{s10, s20}));
+  EXPECT_EQ(store.pending_snapshots(a, r1), (std::vector<std::int64_t>{s10}));
+  EXPECT_EQ(store.pending_snapshots(b, r1), (std::vector<std::int64_t>{s10, s11}));
+  EXPECT_EQ(store.pending_snapshots(b, r2), (std::vector<std::int64_t>{s20}));
+}
+
+TEST(MetricStore, AFailingBatchWritesNothing) {
+  TempDir dir;
+  Database db(dir.file("r.db"), OpenMode::ReadWrite);
+  const auto run = RunStore(db).create("tapsim", 1, "test", {});
+  const auto s0 = add_snapshot(db, run, 0), s1 = add_snapshot(db, run, 1);
+  MetricStore store(db);
+  const auto a = store.ensure_analysis("a", "v").analysis_id;
+  store.write({sample_metrics(s1, a)});
+  // s0 is new, s1 a duplicate: the whole batch is rolled back.
+  EXPECT_THROW(store.write({sample_metrics(s0, a), sample_metrics(s1, a)}), RuntimeError);
+  EXPECT_FALSE(store.read(s0, a).has_value());
+  EXPECT_EQ(store.pending_snapshots(a, std::nullopt), (std::vector<std::int64_t>{s0}));
+}
+
+std::int64_t count(Database& db, const char* table) {
+  Statement st(db, std::string("SELECT count(*) FROM ") + table);
+  st.step();
+  return st.column_int(0);
+}
+
+TEST(MetricStore, DeletingASnapshotOrAnAnalysisDeletesItsMetrics) {
+  TempDir dir;
+  Database db(dir.file("r.db"), OpenMode::ReadWrite);
+  const auto run = RunStore(db).create("tapsim", 1, "test", {});
+  const auto s0 = add_snapshot(db, run, 0), s1 = add_snapshot(db, run, 1);
+  MetricStore store(db);
+  const auto a = store.ensure_analysis("a", "v").analysis_id;
+  const auto b = store.ensure_analysis("b", "v").analysis_id;
+  store.write({sample_metrics(s0, a), sample_metrics(s1, a), sample_metrics(s0, b)});
+  EXPECT_EQ(count(db, "polygon_counts"), 9);
+  db.exec(fmt::format("DELETE FROM snapshots WHERE snapshot_id = {}", s1));
+  EXPECT_EQ(count(db, "network_metrics"), 2);
+  EXPECT_EQ(count(db, "polygon_counts"), 6);
+  db.exec(fmt::format("DELETE FROM analyses WHERE analysis_id = {}", a));
+  EXPECT_EQ(count(db, "network_metrics"), 1);
+  EXPECT_EQ(count(db, "force_networks"), 2);
+  EXPECT_EQ(count(db, "force_histograms"), 2);
+  EXPECT_TRUE(store.read(s0, b).has_value());
+}
+
+TEST(MetricStore, CensusViewGroupsSizesEightAndMore) {
+  TempDir dir;
+  Database db(dir.file("r.db"), OpenMode::ReadWrite);
+  const auto run = RunStore(db).create("tapsim", 1, "test", {});
+  const auto s0 = add_snapshot(db, run, 0);
+  MetricStore store(db);
+  const auto a = store.ensure_analysis("a", "v").analysis_id;
+  SnapshotMetrics m = sample_metrics(s0, a);
+  m.polygons = {{kContactNetworkFstar, 3, 5, 1.0},
+                {kContactNetworkFstar, 8, 2, 1.0},
+                {kContactNetworkFstar, 11, 3, 1.0},
+                {kContactNetworkFstar, 7, 4, 1.0}};
+  store.write({m});
+  Statement st(db, "SELECT n3, n4, n7, n8plus FROM polygon_census WHERE fstar = -1");
+  ASSERT_TRUE(st.step());
+  EXPECT_EQ(st.column_double(0), 5.0);
+  EXPECT_EQ(st.column_double(1), 0.0);
+  EXPECT_EQ(st.column_double(2), 4.0);
+  EXPECT_EQ(st.column_double(3), 5.0);
+}
+
+TEST(MetricStore, AVersionOneDatabaseIsMigratedKeepingItsSnapshots) {
+  TempDir dir;
+  const std::string path = dir.file("v1.db");
+  {
+    // Build a version-1 database by hand from schemas/001_initial.sql.
+    std::ifstream in(std::string(GN_SOURCE_DIR) + "/schemas/001_initial.sql");
+    const std::string sql{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    ASSERT_FALSE(sql.empty());
+    sqlite3* raw = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(raw, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(raw,
+                           fmt::format("PRAGMA application_id = {}; PRAGMA user_version = 1;"
+                                       " INSERT INTO runs VALUES (1, 'tapsim', 'u', 1, 'v', 't',"
+                                       " NULL, 'running', '', 'h', 1);"
+                                       " INSERT INTO snapshots (run_id, seq, gamma, phi, sim_time,"
+                                       " steps, relax_time, n_particles, n_contacts, n_rattlers,"
+                                       " flags, box_width) VALUES (1, 0, 0, 0.8, 0, 0, 0, 0, 0, 0,"
+                                       " 0, 3.0)",
+                                       kApplicationId)
+                               .c_str(),
+                           nullptr, nullptr, nullptr),
+              SQLITE_OK);
+    sqlite3_close(raw);
+  }
+  {
+    // Read-only opening refuses to migrate.
+    EXPECT_THROW(Database(path, OpenMode::ReadOnly), UsageError);
+  }
+  Database db(path, OpenMode::ReadWrite);
+  EXPECT_EQ(db.schema_version(), 2);
+  MetricStore store(db);
+  const auto a = store.ensure_analysis("a", "v").analysis_id;
+  EXPECT_EQ(store.pending_snapshots(a, std::nullopt), (std::vector<std::int64_t>{1}));
+}
+
+}  // namespace
+}  // namespace gn::store
