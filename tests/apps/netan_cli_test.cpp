@@ -387,6 +387,22 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{{"analyze", "--db", "DB", "--force-region", "top"}, "top"},
                       BadInput{{"analyze", "--db", "DB", "--bogus"}, "bogus"}));
 
+INSTANTIATE_TEST_SUITE_P(
+    Summary, NetanBadInput,
+    ::testing::Values(BadInput{{"summary", "--db", "DB", "--analysis", "7"}, "analysis 7"},
+                      BadInput{{"summary", "--db", "DB", "--discard", "-1"}, "--discard"},
+                      BadInput{{"summary", "--db", "DB", "--discard-fraction", "1"}, "fraction"},
+                      BadInput{
+                          {"summary", "--db", "DB", "--discard", "2", "--discard-fraction", "0.3"},
+                          "exclude"}));
+
+INSTANTIATE_TEST_SUITE_P(
+    Export, NetanBadInput,
+    ::testing::Values(
+        BadInput{{"export", "--db", "DB", "--snapshot", "99", "--format", "csv"}, "snapshot 99"},
+        BadInput{{"export", "--db", "DB", "--snapshot", "1", "--format", "pdb"}, "pdb"},
+        BadInput{{"export", "--db", "DB", "--format", "csv"}, "snapshot"}));
+
 TEST(NetanAnalyze, MissingForeignAndNewerDatabasesExitTwoUnchanged) {
   TempDir dir;
   const std::string missing = dir.file("missing.db");
@@ -411,6 +427,213 @@ TEST(NetanAnalyze, MissingForeignAndNewerDatabasesExitTwoUnchanged) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("newer"), std::string::npos) << r.err;
   EXPECT_EQ(bytes_of(newer), before);
+}
+
+// --- summary -------------------------------------------------------------------------------
+
+std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  std::string item;
+  while (std::getline(in, item, sep)) out.push_back(item);
+  if (!line.empty() && line.back() == sep) out.emplace_back();
+  return out;
+}
+
+/// CSV text -> one map column -> value per data row.
+std::vector<std::map<std::string, std::string>> parse_csv(const std::string& text) {
+  std::stringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  const auto header = split(line, ',');
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    const auto cells = split(line, ',');
+    EXPECT_EQ(cells.size(), header.size()) << line;
+    std::map<std::string, std::string> row;
+    for (std::size_t k = 0; k < std::min(cells.size(), header.size()); ++k)
+      row[header[k]] = cells[k];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST_F(NetanDb, SummaryMeansAndIntervalsMatchTheStoredRows) {
+  const std::string db = copy_of_bed();
+  ASSERT_EQ(netan(dir_, {"analyze", "--db", db, "-q"}).exit_code, 0);
+  auto r = netan(dir_, {"summary", "--db", db, "--csv", "--discard", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = parse_csv(r.out);
+  ASSERT_EQ(rows.size(), 1u) << r.out;
+  const auto& row = rows[0];
+  EXPECT_EQ(row.at("run_id"), "1");
+  EXPECT_EQ(row.at("gamma"), "4");
+  EXPECT_EQ(row.at("n"), "6");  // taps 3..8
+  EXPECT_EQ(row.at("first_seq"), "3");
+
+  // The same statistics computed here from the stored rows.
+  store::Database d(db, store::OpenMode::ReadOnly);
+  store::Statement st(d,
+                      "SELECT s.phi, m.mean_degree, m.mean_path, m.diameter, m.sigma_trace,"
+                      " (SELECT total(count) FROM polygon_counts p WHERE p.snapshot_id ="
+                      " m.snapshot_id AND p.analysis_id = 1 AND p.fstar = -1 AND p.sides = 4),"
+                      " (SELECT total(count) FROM polygon_counts p WHERE p.snapshot_id ="
+                      " m.snapshot_id AND p.analysis_id = 1 AND p.fstar = -1 AND p.sides >= 8)"
+                      " FROM network_metrics m JOIN snapshots s USING (snapshot_id)"
+                      " WHERE m.analysis_id = 1 AND s.seq > 2");
+  const std::vector<std::string> names = {"phi",         "mean_degree", "mean_path", "diameter",
+                                          "sigma_trace", "n4",          "n8plus"};
+  std::vector<std::vector<double>> values(names.size());
+  while (st.step()) {
+    for (std::size_t q = 0; q < names.size(); ++q)
+      values[q].push_back(st.column_double(static_cast<int>(q)));
+  }
+  ASSERT_EQ(values[0].size(), 6u);
+  for (std::size_t q = 0; q < names.size(); ++q) {
+    double mean = 0, ss = 0;
+    for (double v : values[q]) mean += v / 6.0;
+    for (double v : values[q]) ss += (v - mean) * (v - mean);
+    const double ci = 1.96 * std::sqrt(ss / 5.0) / std::sqrt(6.0);
+    const double tol = 1e-12 * (1.0 + std::abs(mean));
+    EXPECT_NEAR(std::stod(row.at(names[q] + "_mean")), mean, tol) << names[q];
+    EXPECT_NEAR(std::stod(row.at(names[q] + "_ci")), ci, tol) << names[q];
+  }
+
+  // Default: the first half of the 8 taps is the transient; the SQL view agrees.
+  r = netan(dir_, {"summary", "--db", db, "--csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto half = parse_csv(r.out);
+  ASSERT_EQ(half.size(), 1u);
+  EXPECT_EQ(half[0].at("n"), "4");
+  EXPECT_EQ(half[0].at("first_seq"), "5");
+  store::Statement view(d, "SELECT n, phi_mean, k_mean FROM state_summary WHERE analysis_id = 1");
+  ASSERT_TRUE(view.step());
+  EXPECT_EQ(view.column_int(0), 4);
+  EXPECT_NEAR(view.column_double(1), std::stod(half[0].at("phi_mean")), 1e-12);
+  EXPECT_NEAR(view.column_double(2), std::stod(half[0].at("mean_degree_mean")), 1e-12);
+
+  // The table names the analysis and every quantity.
+  r = netan(dir_, {"summary", "--db", db});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* label : {"analysis 1", "phi", "<k>", "<l>", "D", "8+ polygons", "Sigma trace"})
+    EXPECT_NE(r.out.find(label), std::string::npos) << label;
+}
+
+// --- export --------------------------------------------------------------------------------
+
+/// The netan file JSON rebuilt from the rows netan analyze stored for one snapshot.
+std::string json_from_rows(const store::SnapshotMetrics& m) {
+  network::SnapshotReport r;
+  const store::NetworkMetricsRow& n = m.network;
+  r.contact.n_nodes = static_cast<int>(n.n_nodes);
+  r.contact.n_edges = static_cast<int>(n.n_edges);
+  r.contact.mean_degree = n.mean_degree;
+  r.contact.n_components = static_cast<int>(n.n_components);
+  r.contact.giant_size = static_cast<int>(n.giant_size);
+  r.contact.paths = {static_cast<std::uint64_t>(n.sum_dist), static_cast<std::uint64_t>(n.n_pairs),
+                     static_cast<int>(n.diameter)};
+  auto census = [&](double fstar) {
+    network::PolygonCounts c;
+    for (const auto& p : m.polygons) {
+      if (p.fstar == fstar)
+        c.by_class[network::PolygonCounts::class_of(static_cast<int>(p.sides))].count +=
+            static_cast<int>(p.count);
+    }
+    return c;
+  };
+  r.polygons = census(store::kContactNetworkFstar);
+  for (const auto& f : m.force_networks) {
+    network::ForceNetworkRow row;
+    row.fstar = f.fstar;
+    row.n_edges = static_cast<int>(f.n_edges);
+    row.giant_size = static_cast<int>(f.giant_size);
+    row.n_clusters = static_cast<int>(f.n_clusters);
+    row.paths = {static_cast<std::uint64_t>(f.sum_dist), static_cast<std::uint64_t>(f.n_pairs),
+                 static_cast<int>(f.diameter)};
+    row.polygons = census(f.fstar);
+    r.force_networks.push_back(row);
+  }
+  return network::to_json(r);
+}
+
+TEST_F(NetanDb, ExportedCsvAnalysedByNetanFileGivesTheStoredAnalysis) {
+  const std::string db = copy_of_bed();
+  ASSERT_EQ(netan(dir_, {"analyze", "--db", db, "--contact-region", "whole", "--force-region",
+                         "whole", "-q"})
+                .exit_code,
+            0);
+  store::Database d(db, store::OpenMode::ReadOnly);
+  for (const std::int64_t id : {std::int64_t{1}, std::int64_t{9}}) {
+    const std::string prefix = dir_.file(fmt::format("s{}", id));
+    auto r = netan(dir_, {"export", "--db", db, "--snapshot", std::to_string(id), "--format", "csv",
+                          "-o", prefix});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    r = netan(dir_,
+              {"file", "--disks", prefix + "_disks.csv", "--contacts", prefix + "_contacts.csv"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto stored = store::MetricStore(d).read(id, 1);
+    ASSERT_TRUE(stored.has_value());
+    ASSERT_GT(stored->network.n_edges, 20);
+    EXPECT_EQ(r.out, json_from_rows(*stored)) << "snapshot " << id;
+  }
+}
+
+std::vector<std::string> lines_of(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+TEST_F(NetanDb, ExtxyzAndLammpsFilesHaveOneLinePerGrainAndContact) {
+  const std::string db = copy_of_bed();
+  store::Database d(db, store::OpenMode::ReadOnly);
+  const store::Snapshot s = store::SnapshotStore(d).read(5);
+  std::size_t pairs = 0;
+  for (const auto& c : s.contacts) pairs += c.j >= 0 ? 1 : 0;
+  ASSERT_LT(pairs, s.contacts.size());  // the bed has wall contacts, left out of dump local
+
+  const std::string prefix = dir_.file("s5");
+  ASSERT_EQ(
+      netan(dir_, {"export", "--db", db, "--snapshot", "5", "--format", "extxyz", "-o", prefix})
+          .exit_code,
+      0);
+  const auto xyz = lines_of(prefix + ".extxyz");
+  ASSERT_EQ(xyz.size(), 2 + s.particles.size());
+  EXPECT_EQ(xyz[0], "24");
+  EXPECT_NE(xyz[1].find("Lattice=\"4.39 0 0 0 "), std::string::npos) << xyz[1];
+  EXPECT_NE(xyz[1].find("Properties=id:I:1:pos:R:3:radius:R:1:"), std::string::npos);
+  // id x y z radius: the grain's stored values, read back exactly.
+  const auto first = split(xyz[2], ' ');
+  ASSERT_EQ(first.size(), 12u);
+  EXPECT_EQ(std::stod(first[1]), s.particles[0].x);
+  EXPECT_EQ(std::stod(first[2]), s.particles[0].y);
+  EXPECT_EQ(std::stod(first[4]), s.particles[0].r);
+
+  ASSERT_EQ(
+      netan(dir_, {"export", "--db", db, "--snapshot", "5", "--format", "lammps", "-o", prefix})
+          .exit_code,
+      0);
+  const auto grains = lines_of(prefix + "_grains.dump");
+  ASSERT_EQ(grains.size(), 9 + s.particles.size());
+  EXPECT_EQ(grains[0], "ITEM: TIMESTEP");
+  EXPECT_EQ(grains[1], std::to_string(s.meta.seq));
+  EXPECT_EQ(grains[3], "24");
+  EXPECT_EQ(grains[4], "ITEM: BOX BOUNDS ff ff pp");
+  EXPECT_EQ(grains[8], "ITEM: ATOMS id type x y z radius vx vy fx fy");
+  EXPECT_EQ(split(grains[9], ' ')[0], "1");  // LAMMPS ids start at 1
+  const auto local = lines_of(prefix + "_contacts.dump");
+  ASSERT_EQ(local.size(), 9 + pairs);
+  EXPECT_EQ(local[2], "ITEM: NUMBER OF ENTRIES");
+  EXPECT_EQ(local[3], std::to_string(pairs));
+  EXPECT_EQ(local[8], "ITEM: ENTRIES c_1[1] c_1[2] c_1[3] c_1[4]");
+  const auto entry = split(local[9], ' ');
+  ASSERT_EQ(entry.size(), 4u);
+  const auto pair = std::find_if(s.contacts.begin(), s.contacts.end(),
+                                 [](const store::ContactRow& c) { return c.j >= 0; });
+  EXPECT_EQ(std::stoll(entry[0]), pair->i + 1);
+  EXPECT_EQ(std::stoll(entry[1]), pair->j + 1);
+  EXPECT_EQ(std::stod(entry[2]), pair->fn);
 }
 
 }  // namespace
