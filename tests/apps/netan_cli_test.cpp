@@ -636,5 +636,75 @@ TEST_F(NetanDb, ExtxyzAndLammpsFilesHaveOneLinePerGrainAndContact) {
   EXPECT_EQ(std::stod(entry[2]), pair->fn);
 }
 
+// --- render --------------------------------------------------------------------------------
+
+std::size_t occurrences(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1)) ++n;
+  return n;
+}
+
+TEST_F(NetanDb, RenderDrawsEveryGrainContactAndPolygon) {
+  const std::string db = copy_of_bed();
+  ASSERT_EQ(netan(dir_, {"analyze", "--db", db, "--contact-region", "whole", "-q"}).exit_code, 0);
+  const std::string svg_path = dir_.file("s6.svg");
+  auto r = netan(dir_, {"render", "--db", db, "--snapshot", "6", "-o", svg_path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string svg = bytes_of(svg_path);
+  store::Database d(db, store::OpenMode::ReadOnly);
+  const store::Snapshot s = store::SnapshotStore(d).read(6);
+  std::size_t pairs = 0;
+  double sum_fn = 0.0;
+  for (const auto& c : s.contacts) {
+    if (c.j >= 0) {
+      ++pairs;
+      sum_fn += c.fn;
+    }
+  }
+  const auto stored = store::MetricStore(d).read(6, 1);
+  ASSERT_TRUE(stored.has_value());
+  std::int64_t polygons = 0;
+  for (const auto& p : stored->polygons) {
+    if (p.fstar == store::kContactNetworkFstar) polygons += p.count;
+  }
+  ASSERT_GT(polygons, 0);
+
+  // Well formed: one root, every group and text closed, no stray brackets.
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_EQ(occurrences(svg, "<svg "), 1u);
+  EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
+  EXPECT_EQ(occurrences(svg, "<g "), occurrences(svg, "</g>"));
+  EXPECT_EQ(occurrences(svg, "<text "), occurrences(svg, "</text>"));
+  EXPECT_EQ(occurrences(svg, "<"), occurrences(svg, ">"));
+  EXPECT_EQ(occurrences(svg, "<circle "), s.particles.size());
+  EXPECT_EQ(occurrences(svg, "<line "), pairs);  // wall contacts are not edges
+  EXPECT_EQ(occurrences(svg, "<polygon "), static_cast<std::size_t>(polygons));
+
+  // y is flipped: the lowest grain has the largest SVG cy.
+  const auto lowest = std::min_element(
+      s.particles.begin(), s.particles.end(),
+      [](const store::ParticleRow& a, const store::ParticleRow& b) { return a.y < b.y; });
+  std::vector<double> cys;
+  for (auto pos = svg.find("<circle cx="); pos != std::string::npos;
+       pos = svg.find("<circle cx=", pos + 1)) {
+    cys.push_back(std::stod(svg.substr(svg.find("cy=\"", pos) + 4)));
+  }
+  ASSERT_EQ(cys.size(), s.particles.size());
+  EXPECT_EQ(cys[lowest - s.particles.begin()], *std::max_element(cys.begin(), cys.end()));
+  EXPECT_GT(cys[lowest - s.particles.begin()], *std::min_element(cys.begin(), cys.end()));
+
+  // --fstar 1 adds one red line per contact above the mean force.
+  r = netan(dir_, {"render", "--db", db, "--snapshot", "6", "--fstar", "1", "-o", svg_path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string with_force = bytes_of(svg_path);
+  std::size_t strong = 0;
+  for (const auto& c : s.contacts)
+    strong += c.j >= 0 && c.fn > sum_fn / static_cast<double>(pairs) ? 1 : 0;
+  ASSERT_GT(strong, 0u);
+  EXPECT_LT(strong, pairs);
+  EXPECT_EQ(occurrences(with_force, "<line class=\"force\""), strong);
+  EXPECT_EQ(occurrences(with_force, "<line class=\"contact\""), pairs);
+}
+
 }  // namespace
 }  // namespace gn
