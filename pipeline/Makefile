@@ -17,7 +17,7 @@ setup:
 	$(ROOT)/scripts/setup-deps.sh
 
 configure: setup
-	cmake -S $(ROOT) -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release
+	cmake -S $(ROOT) -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DGN_BUILD_BENCHMARKS=ON
 
 # Everything, tests included.
 build: configure

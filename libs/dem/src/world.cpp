@@ -43,6 +43,17 @@ void World::rebuild_pairs() {
   pairs_ = std::move(next);
   x_ref_ = p_.x;
   y_ref_ = p_.y;
+  box_ref_y_ = box_.y;
+  // Grains within R + skin of a wall. Until the next rebuild no grain moves more than skin/2
+  // and the box (floor) moves less than skin/2, so no other grain can reach a wall.
+  wall_candidates_.clear();
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    const double reach = p_.r[k] + config_.skin;
+    if (p_.y[k] - box_.y < reach || p_.x[k] < reach || config_.width - p_.x[k] < reach ||
+        wall_touching_[k])
+      wall_candidates_.push_back(static_cast<std::uint32_t>(k));
+  }
+  stale_lists_ = false;
   ++rebuilds_;
 }
 
@@ -93,7 +104,10 @@ void World::wall_forces(std::size_t k) {
 }
 
 void World::pair_forces() {
+  // Local copies: the stores into the pair records below could otherwise alias the law's
+  // parameters, which the compiler would then reload for every pair.
   const double dt = config_.dt;
+  const ContactLaw law = law_;
   double* __restrict const fx = p_.fx.data();
   double* __restrict const fy = p_.fy.data();
   double* __restrict const tq = p_.torque.data();
@@ -119,7 +133,9 @@ void World::pair_forces() {
     const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
     const ContactKinematics kin{reach - d, dvx * nx + dvy * ny,
                                 -dvx * ny + dvy * nx - (rad[i] * w[i] + rad[j] * w[j])};
-    const ContactForce f = law_.evaluate(kin, dt, c.xi);
+    double xi = c.xi;
+    const ContactForce f = law.evaluate(kin, dt, xi);
+    c.xi = xi;
     c.fn = f.fn;
     c.ft = f.ft;
     c.touching = true;
@@ -134,48 +150,50 @@ void World::pair_forces() {
   }
 }
 
-void World::compute_forces() {
-  const std::size_t n = p_.size();
+const std::vector<double>& World::weights() {
   if (!weights_valid_) {
-    weight_.resize(n);
-    for (std::size_t k = 0; k < n; ++k) weight_[k] = config_.gravity / p_.inv_mass[k];
+    weight_.resize(p_.size());
+    for (std::size_t k = 0; k < p_.size(); ++k) weight_[k] = config_.gravity / p_.inv_mass[k];
     weights_valid_ = true;
   }
+  return weight_;
+}
+
+void World::wall_pass() {
   const double width = config_.width, floor_y = box_.y;
-  for (std::size_t k = 0; k < n; ++k) {
-    p_.fx[k] = 0.0;
-    p_.fy[k] = -weight_[k];
-    p_.torque[k] = 0.0;
-    // Most grains touch no wall: skip them with one predictable test.
+  for (const std::uint32_t k : wall_candidates_) {
     const double r = p_.r[k], x = p_.x[k];
     // (The same expressions as the overlaps in wall_forces, so no contact is ever skipped.)
     const bool near_wall =
         (r - (p_.y[k] - floor_y) > 0.0) | (r - x > 0.0) | (r - (width - x) > 0.0);
     if (near_wall || wall_touching_[k]) wall_forces(k);
   }
+}
+
+void World::compute_forces() {
+  const std::vector<double>& weight = weights();
+  for (std::size_t k = 0; k < p_.size(); ++k) {
+    p_.fx[k] = 0.0;
+    p_.fy[k] = -weight[k];
+    p_.torque[k] = 0.0;
+  }
+  wall_pass();
   pair_forces();
 }
 
-void World::step(const BoxState& box_next) {
-  const double dt = config_.dt, half = 0.5 * config_.dt;
-  const std::size_t n = p_.size();
-  double* __restrict const x = p_.x.data();
-  double* __restrict const y = p_.y.data();
-  double* __restrict const vx = p_.vx.data();
-  double* __restrict const vy = p_.vy.data();
-  double* __restrict const th = p_.theta.data();
-  double* __restrict const w = p_.omega.data();
-  const double* __restrict const fx = p_.fx.data();
-  const double* __restrict const fy = p_.fy.data();
-  const double* __restrict const tq = p_.torque.data();
-  const double* __restrict const im = p_.inv_mass.data();
-  const double* __restrict const ii = p_.inv_inertia.data();
-  const double* __restrict const xr = x_ref_.data();
-  const double* __restrict const yr = y_ref_.data();
-  // Rebuild the pair list once some grain has moved more than skin/2 since the last build:
-  // then no pair outside the list can have come into contact.
-  const double half_skin2 = 0.25 * config_.skin * config_.skin;
-  int moved_far = 0;
+namespace {
+
+/// First half of a velocity-Verlet step for arrays of length n: v += F/m dt/2, x += v dt;
+/// then the forces are reset to gravity alone (fused here to save a pass). Returns whether some
+/// grain is now farther than sqrt(limit2) from its reference position.
+bool kick_drift(std::size_t n, double dt, double* __restrict x, double* __restrict y,
+                double* __restrict th, double* __restrict vx, double* __restrict vy,
+                double* __restrict w, double* __restrict fx, double* __restrict fy,
+                double* __restrict tq, const double* __restrict im, const double* __restrict ii,
+                const double* __restrict weight, const double* __restrict xr,
+                const double* __restrict yr, double limit2) {
+  const double half = 0.5 * dt;
+  double far = 0.0;  // count of grains beyond the limit, as a double to vectorise with the rest
   for (std::size_t k = 0; k < n; ++k) {
     vx[k] += half * fx[k] * im[k];
     vy[k] += half * fy[k] * im[k];
@@ -183,17 +201,48 @@ void World::step(const BoxState& box_next) {
     x[k] += dt * vx[k];
     y[k] += dt * vy[k];
     th[k] += dt * w[k];
+    fx[k] = 0.0;
+    fy[k] = -weight[k];
+    tq[k] = 0.0;
     const double ddx = x[k] - xr[k], ddy = y[k] - yr[k];
-    moved_far |= static_cast<int>(ddx * ddx + ddy * ddy > half_skin2);
+    far += ddx * ddx + ddy * ddy > limit2 ? 1.0 : 0.0;
   }
-  box_ = box_next;
-  if (moved_far) rebuild_pairs();
-  compute_forces();
+  return far > 0.0;
+}
+
+/// Second half of a velocity-Verlet step: v += F/m dt/2.
+void kick(std::size_t n, double dt, double* __restrict vx, double* __restrict vy,
+          double* __restrict w, const double* __restrict fx, const double* __restrict fy,
+          const double* __restrict tq, const double* __restrict im, const double* __restrict ii) {
+  const double half = 0.5 * dt;
   for (std::size_t k = 0; k < n; ++k) {
     vx[k] += half * fx[k] * im[k];
     vy[k] += half * fy[k] * im[k];
     w[k] += half * tq[k] * ii[k];
   }
+}
+
+}  // namespace
+
+void World::step(const BoxState& box_next) {
+  Particles& p = p_;
+  const std::size_t n = p.size();
+  const double* const weight = weights().data();
+  // Rebuild the pair list once some grain has moved more than skin/2 since the last build:
+  // then no pair outside the list can have come into contact.
+  const bool moved_far =
+      kick_drift(n, config_.dt, p.x.data(), p.y.data(), p.theta.data(), p.vx.data(), p.vy.data(),
+                 p.omega.data(), p.fx.data(), p.fy.data(), p.torque.data(), p.inv_mass.data(),
+                 p.inv_inertia.data(), weight, x_ref_.data(), y_ref_.data(),
+                 0.25 * config_.skin * config_.skin);
+  box_ = box_next;
+  const double box_moved = box_.y - box_ref_y_;
+  if (moved_far || stale_lists_ || box_moved * box_moved > 0.25 * config_.skin * config_.skin)
+    rebuild_pairs();
+  wall_pass();
+  pair_forces();
+  kick(n, config_.dt, p.vx.data(), p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(),
+       p.torque.data(), p.inv_mass.data(), p.inv_inertia.data());
   ++steps_;
 }
 
@@ -238,6 +287,7 @@ std::vector<int> World::contact_counts() const {
 }
 
 void World::restore_springs(const std::vector<ContactRecord>& stored) {
+  stale_lists_ = true;  // the wall candidates must include the restored wall contacts
   for (const ContactRecord& s : stored) {
     if (s.j < 0) {
       const int w = -1 - s.j;

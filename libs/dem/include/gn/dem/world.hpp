@@ -59,10 +59,11 @@ class World {
   void step(const BoxState& box_next);
 
   [[nodiscard]] const Particles& particles() const { return p_; }
-  /// Write access to the state between steps (tests, restoring). Masses may change too:
-  /// the cached weights are refreshed before the next force evaluation.
+  /// Write access to the state between steps (tests, restoring). Anything may change: the
+  /// cached weights and the neighbour and wall lists are rebuilt before the next forces.
   [[nodiscard]] Particles& mutable_particles() {
     weights_valid_ = false;
+    stale_lists_ = true;
     return p_;
   }
   [[nodiscard]] const WorldConfig& config() const { return config_; }
@@ -97,6 +98,8 @@ class World {
 
   void rebuild_pairs();
   void compute_forces();  ///< gravity + walls + pairs, with the current positions/velocities
+  void wall_pass();       ///< wall forces of the grains near a wall
+  const std::vector<double>& weights();  ///< m g per grain, recomputed after mutable_particles()
   void wall_forces(std::size_t k);
   void pair_forces();
 
@@ -111,7 +114,11 @@ class World {
   std::vector<std::uint8_t> wall_touching_;  ///< per grain: any wall spring live (fast skip)
   std::vector<double> weight_;               ///< m g per grain
   bool weights_valid_ = false;
+  bool stale_lists_ = false;  ///< state edited from outside: rebuild before the next forces
   std::vector<double> x_ref_, y_ref_;  ///< positions at the last rebuild
+  double box_ref_y_ = 0.0;             ///< box position at the last rebuild
+  std::vector<std::uint32_t>
+      wall_candidates_;  ///< grains that may touch a wall before the next rebuild
 };
 
 }  // namespace gn::dem
