@@ -3,6 +3,7 @@ gn_add_executable(netan
   SOURCES
     main.cpp
     analyze_command.cpp
+    command_options.cpp
     export_command.cpp
     file_command.cpp
     render_command.cpp

@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "command_options.hpp"
 #include "commands.hpp"
 #include "gn/app/progress.hpp"
 #include "gn/core/error.hpp"
@@ -226,17 +227,14 @@ int analyze_command(int argc, char** argv) {
       "jobs,j", po::value(&jobs)->default_value(jobs), "analysis threads")("quiet,q",
                                                                            "no progress lines");
   po::variables_map vm;
-  po::store(po::parse_command_line(argc, argv, opts), vm);
-  if (vm.count("help")) {
-    fmt::print(
-        "Usage: netan analyze --db FILE [--run ID] [--fstar SPEC] [--bin-width W]\n"
-        "                     [--contact-region R] [--force-region R] [--jobs N]\n"
-        "Analyses every stored snapshot not yet analysed with these parameters and writes the\n"
-        "metric tables (see docs/network.md). Periodic snapshots always use the whole box.\n\n");
-    std::cout << opts << '\n';
+  if (!parse_options(
+          argc, argv, opts,
+          "Usage: netan analyze --db FILE [--run ID] [--fstar SPEC] [--bin-width W]\n"
+          "                     [--contact-region R] [--force-region R] [--jobs N]\n"
+          "Analyses every stored snapshot not yet analysed with these parameters and writes the\n"
+          "metric tables (see docs/network.md). Periodic snapshots always use the whole box.\n\n",
+          vm))
     return 0;
-  }
-  po::notify(vm);
 
   // Everything is checked before the database is opened: bad input leaves it untouched.
   AnalysisParams params;

@@ -12,6 +12,7 @@
 #include <map>
 #include <string>
 
+#include "command_options.hpp"
 #include "commands.hpp"
 #include "gn/core/error.hpp"
 #include "gn/store/database.hpp"
@@ -124,20 +125,18 @@ int export_command(int argc, char** argv) {
       "format", po::value(&format)->required(), "csv, extxyz or lammps")(
       "output,o", po::value(&prefix), "output file prefix (default: snapshot_ID)");
   po::variables_map vm;
-  po::store(po::parse_command_line(argc, argv, opts), vm);
-  if (vm.count("help")) {
-    fmt::print(
-        "Usage: netan export --db FILE --snapshot ID --format csv|extxyz|lammps [-o PREFIX]\n"
-        "  csv:    PREFIX_disks.csv (id,x,y,r), PREFIX_contacts.csv (i,j,fn,ft; j < 0 a wall:\n"
-        "          -1 floor, -2 left, -3 right), readable by netan file\n"
-        "  extxyz: PREFIX.extxyz (extended XYZ, z = 0)\n"
-        "  lammps: PREFIX_grains.dump (dump custom: id type x y z radius vx vy fx fy, ids from 1)\n"
-        "          and PREFIX_contacts.dump (dump local: i j fn ft, grain pairs only), e.g. for\n"
-        "          OVITO's bond import\n\n");
-    std::cout << opts << '\n';
+  if (!parse_options(
+          argc, argv, opts,
+          "Usage: netan export --db FILE --snapshot ID --format csv|extxyz|lammps [-o PREFIX]\n"
+          "  csv:    PREFIX_disks.csv (id,x,y,r), PREFIX_contacts.csv (i,j,fn,ft; j < 0 a wall:\n"
+          "          -1 floor, -2 left, -3 right), readable by netan file\n"
+          "  extxyz: PREFIX.extxyz (extended XYZ, z = 0)\n"
+          "  lammps: PREFIX_grains.dump (dump custom: id type x y z radius vx vy fx fy, ids from "
+          "1)\n"
+          "          and PREFIX_contacts.dump (dump local: i j fn ft, grain pairs only), e.g. for\n"
+          "          OVITO's bond import\n\n",
+          vm))
     return 0;
-  }
-  po::notify(vm);
   using Writer = std::vector<std::string> (*)(const store::Snapshot&, const std::string&);
   const std::map<std::string, Writer> writers = {
       {"csv", write_csv}, {"extxyz", write_extxyz}, {"lammps", write_lammps}};

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "command_options.hpp"
 #include "commands.hpp"
 #include "gn/core/error.hpp"
 #include "gn/network/csv_packing.hpp"
@@ -32,16 +33,12 @@ int file_command(int argc, char** argv) {
       "fstar", po::value(&fstar)->default_value(fstar),
       "force thresholds f*: START:STOP:STEP or a list a,b,c");
   po::variables_map vm;
-  po::store(po::parse_command_line(argc, argv, opts), vm);
-  if (vm.count("help")) {
-    fmt::print(
-        "Usage: netan file --disks D.csv --contacts C.csv [--periodic LX LY] "
-        "[--fstar SPEC]\n"
-        "Analyses one packing and prints JSON (see docs/network.md).\n\n");
-    std::cout << opts << '\n';
+  if (!parse_options(argc, argv, opts,
+                     "Usage: netan file --disks D.csv --contacts C.csv [--periodic LX LY] "
+                     "[--fstar SPEC]\n"
+                     "Analyses one packing and prints JSON (see docs/network.md).\n\n",
+                     vm))
     return 0;
-  }
-  po::notify(vm);
 
   std::optional<Vec2> box;
   if (vm.count("periodic")) {

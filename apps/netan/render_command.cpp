@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 
+#include "command_options.hpp"
 #include "commands.hpp"
 #include "gn/core/error.hpp"
 #include "gn/network/force_networks.hpp"
@@ -158,16 +159,13 @@ int render_command(int argc, char** argv) {
       "fstar", po::value(&fstar), "also draw the force network F_n > f* <F_n>")(
       "output,o", po::value(&output), "SVG file (default: snapshot_ID.svg)");
   po::variables_map vm;
-  po::store(po::parse_command_line(argc, argv, opts), vm);
-  if (vm.count("help")) {
-    fmt::print(
-        "Usage: netan render --db FILE --snapshot ID [--fstar X] [-o FILE.svg]\n"
-        "Draws the packing (the paper's Fig. 2): grains, contact network (edge width "
-        "proportional\nto F_n), polygons shaded by size, and with --fstar the force network.\n\n");
-    std::cout << opts << '\n';
+  if (!parse_options(
+          argc, argv, opts,
+          "Usage: netan render --db FILE --snapshot ID [--fstar X] [-o FILE.svg]\n"
+          "Draws the packing (the paper's Fig. 2): grains, contact network (edge width "
+          "proportional\nto F_n), polygons shaded by size, and with --fstar the force network.\n\n",
+          vm))
     return 0;
-  }
-  po::notify(vm);
   std::optional<double> threshold;
   if (vm.count("fstar")) {
     if (!(fstar >= 0.0 && std::isfinite(fstar)))

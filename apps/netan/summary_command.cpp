@@ -17,6 +17,7 @@
 #include <tuple>
 #include <vector>
 
+#include "command_options.hpp"
 #include "commands.hpp"
 #include "gn/core/error.hpp"
 #include "gn/store/database.hpp"
@@ -167,18 +168,15 @@ int summary_command(int argc, char** argv) {
       "skip this fraction of each run's taps (ignored with --discard)")(
       "csv", "CSV with a header instead of a table");
   po::variables_map vm;
-  po::store(po::parse_command_line(argc, argv, opts), vm);
-  if (vm.count("help")) {
-    fmt::print(
-        "Usage: netan summary --db FILE [--analysis ID] [--discard K | --discard-fraction F] "
-        "[--csv]\n"
-        "Per state (run and Gamma) over the snapshots after the transient: n, mean and 95%\n"
-        "confidence interval of phi, <k>, <l>, D, polygon counts (full contact network) and\n"
-        "the trace of Sigma. The deposit (seq 0) is never counted.\n\n");
-    std::cout << opts << '\n';
+  if (!parse_options(
+          argc, argv, opts,
+          "Usage: netan summary --db FILE [--analysis ID] [--discard K | --discard-fraction F] "
+          "[--csv]\n"
+          "Per state (run and Gamma) over the snapshots after the transient: n, mean and 95%\n"
+          "confidence interval of phi, <k>, <l>, D, polygon counts (full contact network) and\n"
+          "the trace of Sigma. The deposit (seq 0) is never counted.\n\n",
+          vm))
     return 0;
-  }
-  po::notify(vm);
   if (vm.count("discard") && !vm["discard-fraction"].defaulted())
     usage_error("--discard and --discard-fraction exclude each other");
   if (vm.count("discard")) {

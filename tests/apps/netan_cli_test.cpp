@@ -12,6 +12,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "../store/store_test_support.hpp"  // TempDir, read_bytes
 #include "gn/network/json_report.hpp"
 #include "gn/network/snapshot_analysis.hpp"
 #include "gn/store/database.hpp"
@@ -25,25 +26,9 @@ namespace {
 
 using testing::run_process;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "gn-netan-XXXXXX").string();
-    path_ = mkdtemp(tmpl.data());
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  [[nodiscard]] std::string file(const std::string& name) const { return (path_ / name).string(); }
+using store::testing::TempDir;
 
- private:
-  std::filesystem::path path_;
-};
-
-std::string bytes_of(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string bytes_of(const std::string& path) { return store::testing::read_bytes(path); }
 
 int count_lines(const std::string& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
