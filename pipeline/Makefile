@@ -7,10 +7,11 @@ ASAN_BUILD ?= $(ROOT)/build-asan
 RESULTS ?= $(ROOT)/results
 JOBS   ?= 2
 TAPSIM := $(BUILD)/apps/tapsim/tapsim
+NETAN  := $(BUILD)/apps/netan/netan
 
 include $(CURDIR)/quick.mk
 
-.PHONY: all setup configure build tools test test-sanitize quick quick-runs quick-summary clean-quick
+.PHONY: all setup configure build tools test test-sanitize quick quick-runs quick-analyze quick-summary clean-quick
 all: quick
 
 setup:
@@ -45,6 +46,7 @@ QUICK_RUNS  := $(foreach g,$(GAMMAS),$(QUICK_STAMP)/gamma$(g)-$(RUN_TAG).done)
 
 quick: tools
 	$(MAKE) -j $(JOBS) quick-runs
+	$(MAKE) quick-analyze
 	$(MAKE) quick-summary
 
 quick-runs: $(QUICK_RUNS)
@@ -55,9 +57,17 @@ $(QUICK_STAMP)/gamma%-$(RUN_TAG).done: $(TAPSIM)
 	$(TAPSIM) --db $(QUICK_DB) --gamma $* --taps $(TAPS) --n $(N) --seed $(SEED) --progress-every 20
 	@touch $@
 
+# Network metrics of every stored snapshot (a no-op for snapshots already analysed).
+quick-analyze:
+	$(NETAN) analyze --db $(QUICK_DB) --jobs $(JOBS)
+
 quick-summary:
 	@echo "Steady-state packing fraction per Gamma (first $(DISCARD) taps discarded), from $(QUICK_DB):"
 	@sqlite3 -cmd ".parameter set @discard $(DISCARD)" $(QUICK_DB) < $(CURDIR)/phi_summary.sql
+	@echo
+	@$(NETAN) summary --db $(QUICK_DB) --discard $(DISCARD)
+	@echo
+	@echo "Results database: $(QUICK_DB) (query it with sqlite3; see README.md)"
 
 clean-quick:
 	rm -rf $(QUICK_STAMP) $(QUICK_DB) $(QUICK_DB)-wal $(QUICK_DB)-shm
