@@ -11,6 +11,7 @@
 #include <map>
 #include <numbers>
 #include <sstream>
+#include <tuple>
 
 #include "../store/store_test_support.hpp"  // TempDir, read_bytes
 #include "gn/network/json_report.hpp"
@@ -333,6 +334,53 @@ TEST(NetanAnalyze, AnEulerViolationFailsNamingTheSnapshotAndKeepsEarlierOnes) {
   EXPECT_NE(r.err.find(fmt::format("snapshot {}", bad)), std::string::npos) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_EQ(count_rows(path, "SELECT count(*) FROM network_metrics"), 1);
+}
+
+TEST(NetanAnalyze, APeriodicSnapshotUsesTheTorusAndTheWholeBox) {
+  // A 4 x 4 square lattice of touching grains in a 4 x 4 periodic box: 32 contacts, 16 squares
+  // on the torus.
+  TempDir dir;
+  const std::string path = dir.file("torus.db");
+  std::int64_t id = 0;
+  {
+    store::Database db(path, store::OpenMode::ReadWrite);
+    const auto run = store::RunStore(db).create("compress", 1, "test", {});
+    store::Snapshot s;
+    s.meta.run_id = run;
+    s.meta.n_particles = 16;
+    s.meta.box_width = 4.0;
+    s.meta.box_height = 4.0;
+    for (int k = 0; k < 16; ++k)
+      s.particles.push_back({k, 0.5 + k % 4, 0.5 + k / 4, 0.5, 0, 0, 0, 0, 0, 0, 0});
+    for (int k = 0; k < 16; ++k) {
+      const int right = (k % 4 + 1) % 4 + 4 * (k / 4), up = (k + 4) % 16;
+      for (const auto& [j, dx, dy] : {std::tuple{right, 0.5, 0.0}, std::tuple{up, 0.0, 0.5}}) {
+        const auto& p = s.particles[k];
+        s.contacts.push_back({std::min(k, j), std::max(k, j), 1.0, 0.0, 0.0, p.x + dx, p.y + dy});
+      }
+    }
+    s.meta.n_contacts = 32;
+    id = store::SnapshotStore(db).write(s);
+  }
+  // The slab options are ignored for a periodic box: every grain counts.
+  const auto r =
+      netan(dir, {"analyze", "--db", path, "--fstar", "0", "--contact-region", "0:1", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  store::Database db(path, store::OpenMode::ReadOnly);
+  const auto m = store::MetricStore(db).read(id, 1);
+  ASSERT_TRUE(m.has_value());
+  EXPECT_EQ(m->network.n_nodes, 16);
+  EXPECT_EQ(m->network.n_edges, 32);
+  EXPECT_EQ(m->network.diameter, 4);  // torus distance 2 + 2
+  EXPECT_EQ(m->network.mean_fn, 1.0);
+  ASSERT_FALSE(m->polygons.empty());
+  EXPECT_EQ(m->polygons[0].fstar, store::kContactNetworkFstar);
+  EXPECT_EQ(m->polygons[0].sides, 4);
+  EXPECT_EQ(m->polygons[0].count, 16);
+  // Each contact gives -fn n (x) n (both grains, |r| = 1/2): 16 along x, 16 along y.
+  EXPECT_NEAR(m->network.sigma_xx, -16.0, 1e-12);
+  EXPECT_NEAR(m->network.sigma_yy, -16.0, 1e-12);
+  EXPECT_NEAR(m->network.sigma_xy, 0.0, 1e-12);
 }
 
 struct BadInput {
