@@ -1,9 +1,10 @@
 # Interface targets carrying the project's build policy; every gn target links them PRIVATE.
 
 # Determinism: no fused multiply-add contraction, no fast-math; the same binary, parameters
-# and seed must give bit-identical snapshots.
+# and seed must give bit-identical snapshots. -fno-math-errno only stops sqrt from setting
+# errno (its IEEE result is the same), which lets the compiler use the sqrt instruction alone.
 add_library(gn_determinism INTERFACE)
-target_compile_options(gn_determinism INTERFACE -ffp-contract=off -fno-fast-math)
+target_compile_options(gn_determinism INTERFACE -ffp-contract=off -fno-fast-math -fno-math-errno)
 
 add_library(gn_warnings INTERFACE)
 target_compile_options(gn_warnings INTERFACE

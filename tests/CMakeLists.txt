@@ -1,10 +1,14 @@
 # Tests mirror libs/: tests/<lib>/<component>_test.cpp, each registered with gn_add_test.
 include(GoogleTest)
 
+# Helpers shared by the suites (temporary directories, file bytes).
+set(GN_TEST_SUPPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/support)
+
 # gn_add_test(NAME SOURCES ... LIBS ...): one GoogleTest executable, its cases discovered by CTest.
 function(gn_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${GN_TEST_SUPPORT_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main
     gn_determinism gn_warnings gn_sanitizers)
   target_compile_definitions(${name} PRIVATE

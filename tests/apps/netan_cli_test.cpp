@@ -13,7 +13,6 @@
 #include <sstream>
 #include <tuple>
 
-#include "../store/store_test_support.hpp"  // TempDir, read_bytes
 #include "gn/network/json_report.hpp"
 #include "gn/network/snapshot_analysis.hpp"
 #include "gn/store/database.hpp"
@@ -21,15 +20,16 @@
 #include "gn/store/run_store.hpp"
 #include "gn/store/snapshot_store.hpp"
 #include "process.hpp"
+#include "temp_dir.hpp"
 
 namespace gn {
 namespace {
 
 using testing::run_process;
 
-using store::testing::TempDir;
+using gn::testing::TempDir;
 
-std::string bytes_of(const std::string& path) { return store::testing::read_bytes(path); }
+std::string bytes_of(const std::string& path) { return gn::testing::read_bytes(path); }
 
 int count_lines(const std::string& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), '\n'));

@@ -12,6 +12,7 @@
 #include "gn/store/database.hpp"
 #include "gn/store/snapshot_store.hpp"
 #include "process.hpp"
+#include "temp_dir.hpp"
 
 namespace gn {
 namespace {
@@ -19,23 +20,9 @@ namespace {
 using testing::Process;
 using testing::run_process;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "gn-apps-XXXXXX").string();
-    path_ = mkdtemp(tmpl.data());
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  [[nodiscard]] std::string file(const std::string& name) const { return (path_ / name).string(); }
+using gn::testing::TempDir;
 
- private:
-  std::filesystem::path path_;
-};
-
-std::string bytes_of(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string bytes_of(const std::string& path) { return gn::testing::read_bytes(path); }
 
 /// A small, fast bed: 24 grains in a 4.39 d wide box.
 std::vector<std::string> tapsim(const std::string& db, std::vector<std::string> extra) {

@@ -5,13 +5,13 @@
 #include <sqlite3.h>
 
 #include "gn/core/error.hpp"
-#include "store_test_support.hpp"
+#include "temp_dir.hpp"
 
 namespace gn::store {
 namespace {
 
-using testing::read_bytes;
-using testing::TempDir;
+using gn::testing::read_bytes;
+using gn::testing::TempDir;
 
 std::int64_t pragma(Database& db, const char* name) {
   Statement st(db, std::string("PRAGMA ") + name);
@@ -54,7 +54,7 @@ TEST(Database, RefusesAFileThatIsNotADatabaseAndLeavesItUnchanged) {
   TempDir dir;
   const std::string path = dir.file("notes.txt");
   const std::string text = "x,y,r\n1,2,0.5\n";  // anything that is not an SQLite header
-  testing::write_bytes(path, text + std::string(5000, 'z'));
+  gn::testing::write_bytes(path, text + std::string(5000, 'z'));
   const std::string before = read_bytes(path);
   EXPECT_THROW(Database(path, OpenMode::ReadWrite), UsageError);
   EXPECT_EQ(read_bytes(path), before);

@@ -11,12 +11,12 @@
 #include "gn/core/error.hpp"
 #include "gn/store/run_store.hpp"
 #include "gn/store/snapshot_store.hpp"
-#include "store_test_support.hpp"
+#include "temp_dir.hpp"
 
 namespace gn::store {
 namespace {
 
-using testing::TempDir;
+using gn::testing::TempDir;
 
 std::int64_t add_snapshot(Database& db, std::int64_t run, std::int64_t seq) {
   Snapshot s;

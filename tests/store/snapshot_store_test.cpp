@@ -10,12 +10,12 @@
 
 #include "gn/core/error.hpp"
 #include "gn/store/run_store.hpp"
-#include "store_test_support.hpp"
+#include "temp_dir.hpp"
 
 namespace gn::store {
 namespace {
 
-using testing::TempDir;
+using gn::testing::TempDir;
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 

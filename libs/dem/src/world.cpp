@@ -108,6 +108,7 @@ void World::pair_forces() {
   // parameters, which the compiler would then reload for every pair.
   const double dt = config_.dt;
   const ContactLaw law = law_;
+  int coincident = 0;  // checked after the loop, so the loop needs no exception path
   double* __restrict const fx = p_.fx.data();
   double* __restrict const fy = p_.fy.data();
   double* __restrict const tq = p_.torque.data();
@@ -126,7 +127,7 @@ void World::pair_forces() {
       if (c.touching) c = Pair{i, j, 0.0, 0.0, 0.0, false};
       continue;
     }
-    if (d2 == 0.0) runtime_error("particles {} and {} have the same centre", i, j);
+    coincident |= static_cast<int>(d2 == 0.0);
     const double d = std::sqrt(d2);
     const double inv_d = 1.0 / d;
     const double nx = dx * inv_d, ny = dy * inv_d;
@@ -147,6 +148,13 @@ void World::pair_forces() {
     fy[j] -= fyc;
     tq[i] -= rad[i] * f.ft;
     tq[j] -= rad[j] * f.ft;
+  }
+  if (coincident) {
+    for (const Pair& c : pairs_) {
+      const double dx = x[c.i] - x[c.j], dy = y[c.i] - y[c.j];
+      if (dx * dx + dy * dy == 0.0)
+        runtime_error("particles {} and {} have the same centre", c.i, c.j);
+    }
   }
 }
 

@@ -1,4 +1,4 @@
-// Temporary files and byte comparison for the store tests.
+// Temporary directories and file bytes, shared by the test suites.
 #pragma once
 
 #include <unistd.h>
@@ -8,13 +8,13 @@
 #include <iterator>
 #include <string>
 
-namespace gn::store::testing {
+namespace gn::testing {
 
 /// A fresh directory under the system temp dir, removed with its contents at scope exit.
 class TempDir {
  public:
   TempDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "gn-store-XXXXXX").string();
+    std::string tmpl = (std::filesystem::temp_directory_path() / "gn-test-XXXXXX").string();
     path_ = mkdtemp(tmpl.data());
   }
   ~TempDir() { std::filesystem::remove_all(path_); }
@@ -35,4 +35,4 @@ inline void write_bytes(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
 
-}  // namespace gn::store::testing
+}  // namespace gn::testing
