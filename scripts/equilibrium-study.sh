@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Sensitivity of the steady state to the equilibrium detector (issue: tapsim, DESIGN §3).
-# Runs tapsim with the default thresholds and with each threshold tightened 10x, and prints
-# per variant the mean and 95% CI of phi and <k> (grain-grain contacts, 2E/N) over the taps
-# after the transient, and the shift of each mean from the default run.
+# Two parts (docs/studies/equilibrium.md):
+#  1. paired: every snapshot of the default run is relaxed further until each 10x stricter
+#     criterion is met too (tapsim-relax-check); the shifts of phi and <k> show whether the
+#     default detector cuts relaxations short, free of tap-to-tap noise;
+#  2. independent runs: tapsim with each threshold tightened 10x; per variant the mean and 95%
+#     CI of phi and <k> (grain-grain contacts, 2E/N) over the taps after the transient.
 #   scripts/equilibrium-study.sh [BUILD_DIR] [OUT_DIR]    (env: GAMMAS, TAPS, DISCARD)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -33,6 +36,15 @@ for g in $gammas; do
 done
 wait
 
+echo "== 1. paired: default snapshots relaxed further under each stricter criterion"
+for id in $(sqlite3 "$db" "SELECT r.run_id FROM runs r JOIN run_params s ON s.run_id = r.run_id
+      AND s.name = 'stable-steps' AND s.value = '2000' JOIN run_params v ON v.run_id = r.run_id
+      AND v.name = 'v-tol' AND v.value = '0.001' JOIN run_params c ON c.run_id = r.run_id
+      AND c.name = 'check-every' AND c.value = '100' ORDER BY r.run_id"); do
+  "$build/apps/tapsim/tapsim-relax-check" --db "$db" --run "$id" --discard "$discard" 2>/dev/null
+done
+echo
+echo "== 2. independent runs per variant (CI assumes independent taps; see the doc)"
 sqlite3 -header -column "$db" <<SQL
 WITH params AS (
   SELECT run_id,
