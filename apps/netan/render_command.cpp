@@ -33,7 +33,7 @@ namespace {
 
 constexpr double kScale = 40.0;   ///< pixels per grain diameter
 constexpr double kMargin = 10.0;  ///< pixels around the box
-constexpr double kLegendWidth = 130.0;
+constexpr double kLegendWidth = 170.0;  // room for the longest label, "F_n > f* <F_n>"
 /// Stroke width of an edge carrying <F_n>, in d (so 0.5 d for 5 <F_n>).
 constexpr double kEdgeWidthAtMean = 0.1;
 /// Fill colours of polygon classes 3, 4, 5, 6, 7, 8+.
