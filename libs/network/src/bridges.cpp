@@ -10,11 +10,17 @@ void Bridges::run() {
   const auto off = graph_.offsets();
   is_bridge_.assign(static_cast<std::size_t>(graph_.n_edges()), 0);
   n_bridges_ = 0;
-  std::vector<int> tin(static_cast<std::size_t>(n), -1);
-  std::vector<int> low(static_cast<std::size_t>(n), 0);
-  std::vector<int> next_h(off.begin(), off.end() - 1);  // next half-edge to explore per node
-  std::vector<int> parent_edge(static_cast<std::size_t>(n), -1);
-  std::vector<int> stack;
+  // Per-thread buffers, reused from call to call (one call per f* threshold in a sweep).
+  thread_local std::vector<int> tin;
+  thread_local std::vector<int> low;
+  thread_local std::vector<int> next_h;  // next half-edge to explore per node
+  thread_local std::vector<int> parent_edge;
+  thread_local std::vector<int> stack;
+  tin.assign(static_cast<std::size_t>(n), -1);
+  low.assign(static_cast<std::size_t>(n), 0);
+  next_h.assign(off.begin(), off.end() - 1);
+  parent_edge.assign(static_cast<std::size_t>(n), -1);
+  stack.clear();
   int timer = 0;
   for (int root = 0; root < n; ++root) {
     if (tin[root] >= 0) continue;

@@ -145,11 +145,15 @@ ForceNetworkRow analyze_force_network(const Graph& graph, double fstar, double m
   ForceNetworkRow row;
   row.fstar = fstar;
   row.threshold = fstar * mean_fn;
-  std::vector<std::uint8_t> keep(static_cast<std::size_t>(graph.n_edges()));
+  // Per-thread buffers reused from threshold to threshold (and snapshot to snapshot).
+  thread_local std::vector<std::uint8_t> keep;
+  thread_local Graph kept;
+  keep.resize(static_cast<std::size_t>(graph.n_edges()));
   for (int e = 0; e < graph.n_edges(); ++e) {
     keep[e] = graph.edge(e).fn > row.threshold ? 1 : 0;
   }
-  const Graph g = graph.filtered(keep);
+  graph.filter_into(keep, kept);
+  const Graph& g = kept;
   row.n_edges = g.n_edges();
 
   Components comp(g);

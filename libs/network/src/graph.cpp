@@ -77,7 +77,8 @@ void Graph::link_half_edges() {
   const std::size_t n_half = edge_of_.size();
   neighbour_.resize(n_half);
   twin_.resize(n_half);
-  std::vector<int> first(edges_.size(), -1);
+  std::vector<int>& first = scratch_;
+  first.assign(edges_.size(), -1);
   for (int v = 0; v < n_nodes(); ++v) {
     for (int h = offsets_[v]; h < offsets_[v + 1]; ++h) {
       const int e = edge_of_[h];
@@ -124,11 +125,21 @@ Graph Graph::from_packing(const Packing& packing, const Region& region) {
 }
 
 Graph Graph::filtered(std::span<const std::uint8_t> keep) const {
-  GN_ASSERT(keep.size() == edges_.size());
   Graph g;
+  filter_into(keep, g);
+  return g;
+}
+
+void Graph::filter_into(std::span<const std::uint8_t> keep, Graph& g) const {
+  GN_ASSERT(keep.size() == edges_.size());
+  GN_ASSERT(&g != this);
   g.box_ = box_;
   g.grain_ = grain_;
-  std::vector<int> new_id(edges_.size(), -1);
+  // new_id lives in g's scratch buffer (reused by link_half_edges once the ids are read), so
+  // nothing is allocated once g has grown to size.
+  std::vector<int>& new_id = g.scratch_;
+  new_id.assign(edges_.size(), -1);
+  g.edges_.clear();
   for (std::size_t e = 0; e < edges_.size(); ++e) {
     if (keep[e] != 0) {
       new_id[e] = static_cast<int>(g.edges_.size());
@@ -137,6 +148,7 @@ Graph Graph::filtered(std::span<const std::uint8_t> keep) const {
   }
   const int n = n_nodes();
   g.offsets_.assign(static_cast<std::size_t>(n) + 1, 0);
+  g.edge_of_.clear();
   g.edge_of_.reserve(2 * g.edges_.size());
   for (int v = 0; v < n; ++v) {
     for (int h = offsets_[v]; h < offsets_[v + 1]; ++h) {
@@ -146,7 +158,6 @@ Graph Graph::filtered(std::span<const std::uint8_t> keep) const {
     g.offsets_[v + 1] = static_cast<int>(g.edge_of_.size());
   }
   g.link_half_edges();
-  return g;
 }
 
 double Graph::mean_degree() const { return n_nodes() == 0 ? 0.0 : 2.0 * n_edges() / n_nodes(); }

@@ -31,7 +31,11 @@ void PlanarFaces::run() {
   Bridges bridges(graph_);
   bridges.run();
   n_bridges_ = bridges.n_bridges();
-  const Graph g = graph_.filtered(bridges.cycle_edges());
+  // The bridge-free graph, in a per-thread buffer reused from call to call (a sweep over f*
+  // runs this once per threshold).
+  thread_local Graph reduced;
+  graph_.filter_into(bridges.cycle_edges(), reduced);
+  const Graph& g = reduced;
   Components comp(g);
   comp.run();
 

@@ -11,22 +11,76 @@ namespace gn::network {
 
 namespace {
 
+// 128 sources per batch, two 64-bit words per node (the compiler pairs them into one SSE2
+// operation). Measured on the 512-grain bench packing: 64 sources ~520 us, 128 ~370 us,
+// 256 ~410 us (larger batches spread over more levels).
+constexpr int kWords = 2;
+constexpr int kBatch = 64 * kWords;
+struct alignas(16) Bits {
+  std::uint64_t w[kWords];
+};
+
+// Buffers of the bit-parallel search, kept per thread so that a sweep over many thresholds (and
+// many snapshots) does not allocate and free them on every call: vectors only grow, and
+// assign() within the capacity is a plain fill.
+struct Workspace {
+  std::vector<int> label;  // compact_batches: component BFS (as Components::bfs_order)
+  std::vector<int> bfs;
+  std::vector<std::uint8_t> taken;
+  std::vector<int> order;
+  std::vector<Bits> seen;
+  std::vector<Bits> frontier;
+  std::vector<Bits> next;
+  std::vector<int> active;
+  std::vector<int> touched;
+  std::vector<int> reached;
+};
+
+Workspace& workspace() {
+  thread_local Workspace ws;
+  return ws;
+}
+
 // All nodes with an edge, ordered so that each run of `batch` consecutive nodes is a compact patch
 // of the graph: a breadth-first ball grown from the first unassigned node (in breadth-first order)
 // over the unassigned nodes. The closer a batch's sources are to each other, the fewer BFS levels
 // each node stays in the frontier. (Plain breadth-first order was rejected: a stretch of one BFS
 // layer can span the whole width of a tortuous sparse network, and the batch search then costs
-// twice as much.)
-std::vector<int> compact_batches(const Graph& g, int batch) {
+// twice as much.) Writes ws.order.
+void compact_batches(const Graph& g, int batch, Workspace& ws) {
   const int n = g.n_nodes();
   const auto off = g.offsets();
   const auto nb = g.neighbours();
-  Components comp(g);
-  comp.run();
-  std::vector<std::uint8_t> taken(static_cast<std::size_t>(n), 0);
-  std::vector<int> out;
-  out.reserve(static_cast<std::size_t>(n));
-  for (const int seed : comp.bfs_order()) {
+  const std::size_t un = static_cast<std::size_t>(n);
+  // Components, breadth-first from the smallest node of each (the order of
+  // Components::bfs_order()); only the order is needed.
+  std::vector<int>& label = ws.label;
+  std::vector<int>& bfs = ws.bfs;
+  label.assign(un, -1);
+  bfs.clear();
+  bfs.reserve(un);
+  for (int s = 0; s < n; ++s) {
+    if (label[s] >= 0) continue;
+    const std::size_t head = bfs.size();
+    label[s] = s;
+    bfs.push_back(s);
+    for (std::size_t q = head; q < bfs.size(); ++q) {
+      const int v = bfs[q];
+      for (int h = off[v]; h < off[v + 1]; ++h) {
+        const int w = nb[h];
+        if (label[w] < 0) {
+          label[w] = s;
+          bfs.push_back(w);
+        }
+      }
+    }
+  }
+  std::vector<std::uint8_t>& taken = ws.taken;
+  std::vector<int>& out = ws.order;
+  taken.assign(un, 0);
+  out.clear();
+  out.reserve(un);
+  for (const int seed : bfs) {
     if (taken[seed] != 0 || off[seed] == off[seed + 1]) continue;  // isolated: no pairs
     // A ball may stop short of `batch` nodes (its region is used up); the next ball then
     // continues in the same batch, so batches stay full.
@@ -46,7 +100,6 @@ std::vector<int> compact_batches(const Graph& g, int batch) {
       }
     }
   }
-  return out;
 }
 
 // Population count without a library call: the default x86-64 target has no POPCNT
@@ -70,18 +123,12 @@ void AllPairsShortestPaths::run() {
 }
 
 void AllPairsShortestPaths::run_bit_parallel() {
-  // 128 sources per batch, two 64-bit words per node (the compiler pairs them into one SSE2
-  // operation). Measured on the 512-grain bench packing: 64 sources ~520 us, 128 ~370 us,
-  // 256 ~410 us (larger batches spread over more levels).
-  constexpr int kWords = 2;
-  constexpr int kBatch = 64 * kWords;
-  struct alignas(16) Bits {
-    std::uint64_t w[kWords];
-  };
   const int n = graph_.n_nodes();
   const auto off = graph_.offsets();
   const auto nb = graph_.neighbours();
-  const std::vector<int> order = compact_batches(graph_, kBatch);
+  Workspace& ws = workspace();
+  compact_batches(graph_, kBatch, ws);
+  const std::vector<int>& order = ws.order;
   const int n_sources = static_cast<int>(order.size());
 
   // seen[v]: sources that have reached v; frontier[v]: sources that reached v at the last level
@@ -90,12 +137,18 @@ void AllPairsShortestPaths::run_bit_parallel() {
   // unconditionally and the count advanced by a 0/1 value, because the branch "is this
   // neighbour new?" is unpredictable and dominated the run time.
   const std::size_t un = static_cast<std::size_t>(n);
-  std::vector<Bits> seen(un, Bits{});
-  std::vector<Bits> frontier(un, Bits{});
-  std::vector<Bits> next(un, Bits{});
-  std::vector<int> active(un + 1);
-  std::vector<int> touched(un + 1);
-  std::vector<int> reached(un + 1);  // nodes whose seen is non-zero in this batch
+  std::vector<Bits>& seen = ws.seen;
+  std::vector<Bits>& frontier = ws.frontier;
+  std::vector<Bits>& next = ws.next;
+  std::vector<int>& active = ws.active;
+  std::vector<int>& touched = ws.touched;
+  std::vector<int>& reached = ws.reached;  // nodes whose seen is non-zero in this batch
+  seen.assign(un, Bits{});
+  frontier.assign(un, Bits{});
+  next.assign(un, Bits{});
+  active.resize(un + 1);
+  touched.resize(un + 1);
+  reached.resize(un + 1);
   std::uint64_t ordered_sum = 0;
   std::uint64_t ordered_pairs = 0;
   int diameter = 0;

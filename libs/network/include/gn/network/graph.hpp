@@ -46,6 +46,9 @@ class Graph {
 
   /// The same nodes with only the edges e for which keep[e] != 0 (angular order preserved).
   Graph filtered(std::span<const std::uint8_t> keep) const;
+  /// The same as `out = filtered(keep)`, reusing the storage `out` already holds (for callers
+  /// that filter many times, e.g. one threshold after another). `out` must not be *this.
+  void filter_into(std::span<const std::uint8_t> keep, Graph& out) const;
 
   int n_nodes() const { return static_cast<int>(offsets_.size()) - 1; }
   int n_edges() const { return static_cast<int>(edges_.size()); }
@@ -79,6 +82,7 @@ class Graph {
   std::vector<Edge> edges_;
   std::vector<int> grain_;
   std::optional<Vec2> box_;
+  std::vector<int> scratch_;  // per-edge ints of filter_into and link_half_edges (capacity kept)
 };
 
 }  // namespace gn::network
