@@ -19,14 +19,12 @@ bool EquilibriumDetector::update(const World& world) {
   if ((step - start_) % p_.check_every != 0) return false;
 
   const std::vector<ContactRecord> contacts = world.contacts();
-  const std::size_t n = world.particles().size();
-  std::vector<int> count(n, 0);
+  const std::vector<int> count = world.contact_counts();
+  const std::size_t n = count.size();
   std::vector<char> on_floor(n, 0);
   std::vector<std::int64_t> signature;
   signature.reserve(contacts.size());
   for (const ContactRecord& c : contacts) {
-    ++count[static_cast<std::size_t>(c.i)];
-    if (c.j >= 0) ++count[static_cast<std::size_t>(c.j)];
     if (c.j == static_cast<std::int32_t>(Wall::Floor)) on_floor[static_cast<std::size_t>(c.i)] = 1;
     signature.push_back((static_cast<std::int64_t>(c.i) << 32) + (c.j + 8));
   }
