@@ -1,0 +1,113 @@
+// Isotropic compression of a periodic packing through jamming (compress, DESIGN §3):
+// a dilute random start, slow affine compression, relaxation, and the search for phi_J.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "gn/dem/periodic_world.hpp"
+
+namespace gn::dem {
+
+/// Grains of the compressed packing: n/2 small and n/2 large disks (ratio = large/small
+/// diameter; ratio 1 is monodisperse). The small diameter is the length unit d (mass 1).
+struct BidisperseParams {
+  int n = 1024;
+  double ratio = 1.4;
+  double phi_start = 0.45;  ///< packing fraction of the dilute random start
+  std::uint64_t seed = 1;
+};
+
+/// A periodic packing: the grains and the side of the square box.
+struct PeriodicState {
+  Particles particles;
+  double side = 0.0;
+};
+
+/// Random sequential placement of the grains at rest, without overlaps (minimum image), in the
+/// periodic square whose side gives phi_start. Seeded and deterministic. Large grains are
+/// placed first; the index order is random (small and large interleaved).
+PeriodicState random_periodic(const BidisperseParams& params);
+
+/// Relaxation at fixed box (our criterion; all recorded per run): the drag is switched on and
+/// the packing is relaxed until the contact set has not changed for `stable_steps` (sampled
+/// every `check_every`) and every grain is slower than v_tol, or max_relax is reached
+/// (capped, flagged). Rattlers are not exempt here: the drag brings them to rest too.
+struct RelaxParams {
+  double drag = 1.0;  ///< background damping rate during relaxation [sqrt(g/d)]
+  std::uint64_t check_every = 100;
+  std::uint64_t stable_steps = 2000;
+  double v_tol = 1.0e-3;
+  double max_relax = 200.0;
+};
+
+struct RelaxOutcome {
+  double relax_time = 0.0;
+  bool capped = false;
+  std::uint64_t steps = 0;
+};
+
+/// Relaxes `world` as RelaxParams says and switches the drag back off afterwards.
+RelaxOutcome relax(PeriodicWorld& world, const RelaxParams& params);
+
+/// Called now and then (every ~10^4 steps) during long work with the current phi.
+using PhiProgress = std::function<void(double phi)>;
+
+/// Changes the box at true strain rate `rate` (side L(t+dt) = L(t) (1 -+ rate dt)) until
+/// world.phi() equals phi_target: the last step moves the box just to the side that gives
+/// phi_target, so the stored phi is the requested one to rounding. Compresses if phi_target
+/// is above the current phi, decompresses (same rate) if below.
+void change_phi(PeriodicWorld& world, double phi_target, double rate,
+                const PhiProgress& progress = {});
+
+/// The load-bearing network of a packing: grains with fewer than `min_contacts` contacts
+/// carrying F_n > 0 are removed, repeatedly (rattlers), then the rest is tested for a cluster
+/// that wraps around the periodic box (follows minimum-image contact vectors and finds a loop
+/// with a nonzero winding).
+struct Backbone {
+  int n_rattlers = 0;
+  double z = 0.0;  ///< mean contacts per non-rattler grain (0 if all are rattlers)
+  bool percolates = false;
+};
+/// min_contacts: 3 for frictionless grains, 2 for frictional (mu > 0).
+Backbone load_bearing(const PeriodicWorld& world, int min_contacts);
+
+struct CompressionParams {
+  double rate = 1.0e-3;  ///< true strain rate of the box side [sqrt(g/d)]
+  RelaxParams relax;
+  double p_tol = 1.0e-5;  ///< jammed: relaxed pressure above p_tol k_n, and a percolating backbone
+  double probe_from = 0.70;  ///< first phi of the jamming probe grid
+  double probe_step = 0.01;  ///< spacing of the probe grid
+  double phi_j_tol = 1.0e-3; ///< bisection stops when the bracket is narrower than this
+};
+
+/// One relaxed test of a packing for jamming.
+struct Probe {
+  double phi = 0.0;
+  double pressure = 0.0;  ///< Stress::pressure() after relaxation
+  double z = 0.0;         ///< 2 E / N over all grains, after relaxation
+  Backbone backbone;
+  bool jammed = false;
+  RelaxOutcome relax;
+};
+
+/// Relaxes `world` in place (callers that must not disturb a trajectory pass a copy) and tests
+/// it: jammed when the relaxed pressure exceeds p_tol k_n and the backbone percolates.
+Probe relax_and_test(PeriodicWorld& world, const CompressionParams& params);
+
+/// Result of the bisection for phi_J.
+struct JammingPoint {
+  double phi_lo = 0.0;  ///< highest phi found unjammed
+  double phi_hi = 0.0;  ///< lowest phi found jammed
+  std::vector<Probe> probes;  ///< the bisection's probes in the order made
+  [[nodiscard]] double phi_j() const { return 0.5 * (phi_lo + phi_hi); }
+};
+
+/// Narrows [phi_lo, phi_hi] to phi_j_tol, starting from `jammed`, the relaxed jammed packing
+/// at phi_hi (a copy is worked on): repeatedly change_phi() to the middle of the bracket at
+/// the compression rate, relax and test; the bracket end on the same side moves there.
+JammingPoint bisect_jamming(PeriodicWorld jammed, double phi_lo, double phi_hi,
+                            const CompressionParams& params);
+
+}  // namespace gn::dem
