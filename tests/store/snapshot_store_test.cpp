@@ -66,6 +66,25 @@ TEST(SnapshotStore, RoundTripIsBitExact) {
   EXPECT_EQ(out.contacts[0].j, -1);
   EXPECT_TRUE(same_bits(out.contacts[0].xi, -3e-12));
   EXPECT_TRUE(same_bits(out.contacts[1].ft, -0.0625));
+  EXPECT_FALSE(out.meta.pressure.has_value());
+  EXPECT_FALSE(out.meta.box_height.has_value());
+}
+
+TEST(SnapshotStore, PeriodicBoxPressureAndZComeBack) {
+  TempDir dir;
+  Database db(dir.file("p.db"), OpenMode::ReadWrite);
+  const auto run = RunStore(db).create("compress", 1, "test", {{"n", "3"}});
+  SnapshotStore store(db);
+  Snapshot in = sample_snapshot(run, 1);
+  in.meta.box_height = 13.39;
+  in.meta.column_height.reset();
+  in.meta.pressure = 1.0 / 7.0;
+  in.meta.z = 4.0 / 3.0;
+  const Snapshot out = store.read(store.write(in));
+  ASSERT_TRUE(out.meta.box_height && out.meta.pressure && out.meta.z);
+  EXPECT_TRUE(same_bits(*out.meta.pressure, 1.0 / 7.0));
+  EXPECT_TRUE(same_bits(*out.meta.z, 4.0 / 3.0));
+  EXPECT_FALSE(out.meta.column_height.has_value());
 }
 
 // SQLite stores a REAL with an integral value as an integer, so -0.0 comes back as +0.0.

@@ -67,6 +67,8 @@ int Database::schema_version() const {
 
 std::int64_t Database::last_insert_rowid() const { return sqlite3_last_insert_rowid(db_); }
 
+std::int64_t Database::changes() const { return sqlite3_changes64(db_); }
+
 void Database::open_checked(OpenMode mode) {
   // Read-only probes first: nothing below may write to a file that turns out not to be ours.
   std::int64_t app_id = 0, version = 0, objects = 0;

@@ -11,7 +11,7 @@ namespace {
 
 constexpr const char* kMetaColumns =
     "snapshot_id, run_id, seq, gamma, phi, sim_time, steps, relax_time, n_particles, n_contacts,"
-    " n_rattlers, flags, box_width, box_height, column_height";
+    " n_rattlers, flags, box_width, box_height, column_height, pressure, z";
 
 SnapshotMeta read_meta(const Statement& st) {
   SnapshotMeta m;
@@ -30,6 +30,8 @@ SnapshotMeta read_meta(const Statement& st) {
   m.box_width = st.column_double(12);
   m.box_height = st.column_optional_double(13);
   m.column_height = st.column_optional_double(14);
+  m.pressure = st.column_optional_double(15);
+  m.z = st.column_optional_double(16);
   return m;
 }
 
@@ -40,11 +42,12 @@ std::int64_t SnapshotStore::insert(const Snapshot& s) {
   Statement meta(db_,
                  "INSERT INTO snapshots (run_id, seq, gamma, phi, sim_time, steps, relax_time,"
                  " n_particles, n_contacts, n_rattlers, flags, box_width, box_height,"
-                 " column_height) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                 " column_height, pressure, z)"
+                 " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   meta.bind(1, m.run_id).bind(2, m.seq).bind(3, m.gamma).bind(4, m.phi).bind(5, m.sim_time);
   meta.bind(6, m.steps).bind(7, m.relax_time).bind(8, m.n_particles).bind(9, m.n_contacts);
   meta.bind(10, m.n_rattlers).bind(11, m.flags).bind(12, m.box_width).bind(13, m.box_height);
-  meta.bind(14, m.column_height);
+  meta.bind(14, m.column_height).bind(15, m.pressure).bind(16, m.z);
   meta.run();
   const std::int64_t id = db_.last_insert_rowid();
 

@@ -36,6 +36,8 @@ class Database {
   [[nodiscard]] const std::string& path() const { return path_; }
   [[nodiscard]] int schema_version() const;
   [[nodiscard]] std::int64_t last_insert_rowid() const;
+  /// Rows changed by the last INSERT, UPDATE or DELETE.
+  [[nodiscard]] std::int64_t changes() const;
 
   /// Throws RuntimeError naming the database and `what` if rc is an error code.
   void check(int rc, std::string_view what) const;

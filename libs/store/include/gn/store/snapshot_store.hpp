@@ -38,6 +38,8 @@ struct SnapshotMeta {
   double box_width = 0.0;
   std::optional<double> box_height;
   std::optional<double> column_height;
+  std::optional<double> pressure;  ///< compress: P = Tr(sigma) / 2 [m g / d]
+  std::optional<double> z;         ///< 2 E / N over grain-grain contacts
 };
 
 /// Bits of SnapshotMeta::flags.
