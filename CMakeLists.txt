@@ -41,6 +41,7 @@ endif()
 
 add_subdirectory(apps/common)
 add_subdirectory(apps/tapsim)
+add_subdirectory(apps/compress)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/netan/CMakeLists.txt)
   add_subdirectory(apps/netan)
 endif()

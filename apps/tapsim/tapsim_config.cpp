@@ -3,10 +3,9 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <cmath>
-#include <type_traits>
 
+#include "gn/app/run_params.hpp"
 #include "gn/core/error.hpp"
 
 namespace gn::tapsim {
@@ -41,25 +40,11 @@ void Config::validate() const {
 }
 
 store::Params to_params(Config c) {
-  store::Params out;
-  visit_run_params(c, [&](const char* name, const auto& value, const char*) {
-    out[name] = fmt::format("{}", value);  // shortest round-trip form for doubles
-  });
-  return out;
+  return app::collect_params(c, [](Config& cfg, auto&& v) { visit_run_params(cfg, v); });
 }
 
 void from_params(Config& c, const store::Params& params) {
-  visit_run_params(c, [&](const char* name, auto& value, const char*) {
-    const auto it = params.find(name);
-    if (it == params.end()) runtime_error("stored run has no parameter '{}'", name);
-    const std::string& text = it->second;
-    using T = std::remove_reference_t<decltype(value)>;
-    T parsed{};
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), parsed);
-    if (ec != std::errc() || end != text.data() + text.size())
-      runtime_error("stored parameter {} = '{}' is not a valid value", name, text);
-    value = parsed;
-  });
+  app::restore_params(c, params, [](Config& cfg, auto&& v) { visit_run_params(cfg, v); });
 }
 
 }  // namespace gn::tapsim

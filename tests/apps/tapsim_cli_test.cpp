@@ -11,13 +11,17 @@
 
 #include "gn/store/database.hpp"
 #include "gn/store/snapshot_store.hpp"
+#include "db_dump.hpp"
 #include "process.hpp"
 #include "temp_dir.hpp"
 
 namespace gn {
 namespace {
 
+using testing::dump;
+using testing::expect_identical;
 using testing::Process;
+using testing::stored_snapshots;
 using testing::run_process;
 
 using gn::testing::TempDir;
@@ -110,59 +114,6 @@ TEST(Tapsim, HelpAndVersionExitZero) {
   const auto version = run_process({GN_TAPSIM, "--version"}, dir.file("version"));
   EXPECT_EQ(version.exit_code, 0);
   EXPECT_EQ(version.out.rfind("tapsim ", 0), 0u) << version.out;
-}
-
-/// Every stored value of every snapshot of a database, in a canonical order.
-struct Dump {
-  std::vector<std::int64_t> ints;
-  std::vector<double> reals;
-};
-
-Dump dump(const std::string& path) {
-  store::Database db(path, store::OpenMode::ReadOnly);
-  Dump d;
-  store::Statement snaps(db,
-                         "SELECT seq, n_particles, n_contacts, steps, flags, phi, relax_time "
-                         "FROM snapshots ORDER BY seq");
-  while (snaps.step()) {
-    for (int c = 0; c < 5; ++c) d.ints.push_back(snaps.column_int(c));
-    for (int c = 5; c < 7; ++c) d.reals.push_back(snaps.column_double(c));
-  }
-  store::Statement parts(
-      db,
-      "SELECT s.seq, p.particle_id, x, y, r, theta, vx, vy, omega, fx, fy, torque"
-      " FROM particles p JOIN snapshots s USING (snapshot_id)"
-      " ORDER BY s.seq, p.particle_id");
-  while (parts.step()) {
-    for (int c = 0; c < 2; ++c) d.ints.push_back(parts.column_int(c));
-    for (int c = 2; c < 12; ++c) d.reals.push_back(parts.column_double(c));
-  }
-  store::Statement cons(db,
-                        "SELECT s.seq, i, j, fn, ft, xi, cx, cy FROM contacts c"
-                        " JOIN snapshots s USING (snapshot_id) ORDER BY s.seq, i, j");
-  while (cons.step()) {
-    for (int c = 0; c < 3; ++c) d.ints.push_back(cons.column_int(c));
-    for (int c = 3; c < 8; ++c) d.reals.push_back(cons.column_double(c));
-  }
-  return d;
-}
-
-void expect_identical(const Dump& a, const Dump& b) {
-  ASSERT_EQ(a.ints, b.ints);
-  ASSERT_EQ(a.reals.size(), b.reals.size());
-  // Bit-for-bit, not within a tolerance: resume must reproduce the uninterrupted run exactly.
-  EXPECT_EQ(std::memcmp(a.reals.data(), b.reals.data(), a.reals.size() * sizeof(double)), 0);
-}
-
-std::int64_t stored_snapshots(const std::string& path) {
-  try {
-    store::Database db(path, store::OpenMode::ReadOnly);
-    store::Statement st(db, "SELECT count(*) FROM snapshots");
-    st.step();
-    return st.column_int(0);
-  } catch (...) {
-    return 0;  // not created yet
-  }
 }
 
 TEST(Tapsim, ResumeAfterAKillReproducesTheUninterruptedRunExactly) {

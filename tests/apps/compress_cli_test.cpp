@@ -1,0 +1,218 @@
+// compress as a user runs it: bad input, what a run stores, resume after a kill, finished runs,
+// and netan analysing the periodic packings it makes.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+#include "db_dump.hpp"
+#include "gn/store/database.hpp"
+#include "process.hpp"
+#include "temp_dir.hpp"
+
+namespace gn {
+namespace {
+
+using testing::dump;
+using testing::expect_identical;
+using testing::Process;
+using testing::run_process;
+using testing::stored_snapshots;
+using testing::TempDir;
+
+/// A small, fast compression: 64 grains, ten times the default rate, a coarse probe grid.
+std::vector<std::string> compress(const std::string& db, std::vector<std::string> extra) {
+  std::vector<std::string> argv = {GN_COMPRESS,   "--db",         db,     "--n",
+                                   "64",          "--rate",       "1e-2", "--probe-from",
+                                   "0.76",        "--probe-step", "0.02", "--phi-j-tol",
+                                   "0.004",       "-q"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return argv;
+}
+
+int count_lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
+
+double query_double(store::Database& db, const std::string& sql) {
+  store::Statement st(db, sql);
+  EXPECT_TRUE(st.step()) << sql;
+  return st.column_double(0);
+}
+
+std::int64_t query_int(store::Database& db, const std::string& sql) {
+  store::Statement st(db, sql);
+  EXPECT_TRUE(st.step()) << sql;
+  return st.column_int(0);
+}
+
+struct BadInput {
+  std::vector<std::string> args;
+  std::string mentions;  ///< the message must name the offending value or option
+};
+
+void PrintTo(const BadInput& b, std::ostream* os) {
+  for (const auto& a : b.args) *os << a << ' ';
+}
+
+class CompressBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CompressBadInput, ExitsTwoWithOneLineAndLeavesTheDatabaseUnchanged) {
+  TempDir dir;
+  const std::string db = dir.file("r.db");
+  {
+    store::Database created(db, store::OpenMode::ReadWrite);
+    created.exec("PRAGMA wal_checkpoint(TRUNCATE)");
+  }
+  const std::string before = gn::testing::read_bytes(db);
+  std::vector<std::string> args = {GN_COMPRESS, "--db", db};
+  args.insert(args.end(), GetParam().args.begin(), GetParam().args.end());
+  const auto r = run_process(args, dir.file("bad"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(GetParam().mentions), std::string::npos) << r.err;
+  EXPECT_EQ(gn::testing::read_bytes(db), before);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CompressBadInput,
+    ::testing::Values(BadInput{{"--bogus", "1"}, "bogus"}, BadInput{{"--n", "-5"}, "-5"},
+                      BadInput{{"--n", "4"}, "too few grains"},
+                      BadInput{{"--ratio", "0.7"}, "--ratio"},
+                      BadInput{{"--phi", "0.82,abc"}, "abc"},
+                      BadInput{{"--phi", "0.3"}, "0.3"},
+                      BadInput{{"--phi", "0.85,0.82,0.85"}, "twice"},
+                      BadInput{{"--phi", "0.95"}, "0.95"},
+                      BadInput{{"--mode", "fast"}, "fast"},
+                      BadInput{{"--rate", "-1"}, "--rate"},
+                      BadInput{{"--mu", "-0.5"}, "--mu"},
+                      BadInput{{"--monodisperse", "--ratio", "1.4"}, "--monodisperse"},
+                      BadInput{{"--resume", "7"}, "no compress run 7"}));
+
+TEST(Compress, BadInputDoesNotCreateADatabase) {
+  TempDir dir;
+  const std::string db = dir.file("absent.db");
+  const auto r = run_process({GN_COMPRESS, "--db", db, "--phi", "2"}, dir.file("run"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(db));
+}
+
+TEST(Compress, HelpAndVersionExitZero) {
+  TempDir dir;
+  const auto help = run_process({GN_COMPRESS, "--help"}, dir.file("help"));
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* option : {"--phi", "--mode", "--rate", "--ratio", "--monodisperse", "--mu"})
+    EXPECT_NE(help.out.find(option), std::string::npos) << option;
+  const auto version = run_process({GN_COMPRESS, "--version"}, dir.file("version"));
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.out.rfind("compress ", 0), 0u) << version.out;
+}
+
+TEST(Compress, StoresEachRequestedPhiTheJammingPointAndAnalysablePeriodicPackings) {
+  TempDir dir;
+  const std::string path = dir.file("c.db");
+  const auto r = run_process(compress(path, {"--phi", "0.86,0.80", "--mu", "0"}), dir.file("run"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("phi_J = "), std::string::npos) << r.out;
+  {
+    store::Database db(path, store::OpenMode::ReadOnly);
+    EXPECT_EQ(query_int(db, "SELECT count(*) FROM runs WHERE tool = 'compress' AND status ="
+                            " 'finished'"),
+              1);
+    EXPECT_EQ(query_int(db, "SELECT count(*) FROM snapshots"), 2);
+    // The box side is set so that sum(pi r^2) / side^2 is the requested phi; recomputing it
+    // from the stored radii and side differs only by rounding (a few ulp, far below 1e-12).
+    for (const auto& [seq, phi] : {std::pair{1, 0.80}, std::pair{2, 0.86}}) {
+      const double stored =
+          query_double(db, fmt::format("SELECT phi FROM snapshots WHERE seq = {}", seq));
+      EXPECT_NEAR(stored, phi, 1e-12 * phi) << "seq " << seq;
+      const double recomputed = query_double(
+          db, fmt::format("SELECT sum(r * r) * 3.141592653589793 / (box_width * box_height)"
+                          " FROM particles JOIN snapshots USING (snapshot_id) WHERE seq = {}",
+                          seq));
+      EXPECT_NEAR(recomputed, phi, 1e-12 * phi) << "seq " << seq;
+    }
+    EXPECT_EQ(query_int(db, "SELECT count(*) FROM snapshots WHERE box_height IS NULL OR"
+                            " box_height != box_width OR pressure IS NULL OR z IS NULL"),
+              0);
+    // Z is 2 E / N of the stored contacts, all between grains.
+    EXPECT_EQ(query_int(db, "SELECT count(*) FROM contacts WHERE j < 0"), 0);
+    EXPECT_EQ(query_int(db, "SELECT count(*) FROM snapshots s WHERE abs(z - 2.0 * (SELECT"
+                            " count(*) FROM contacts c WHERE c.snapshot_id = s.snapshot_id)"
+                            " / n_particles) > 1e-12"),
+              0);
+    // Frictionless phi_J of small bidisperse systems is near 0.84; a relaxed packing at 0.80
+    // is far below it (pressure ~ 0) and one at 0.86 far above (pressure ~ kn (phi - phi_J)).
+    const double phi_j = query_double(db, "SELECT phi_j FROM runs");
+    EXPECT_GT(phi_j, 0.80);
+    EXPECT_LT(phi_j, 0.86);
+    EXPECT_LT(query_double(db, "SELECT pressure FROM snapshots WHERE seq = 1"), 1.0);
+    EXPECT_GT(query_double(db, "SELECT pressure FROM snapshots WHERE seq = 2"), 100.0);
+    EXPECT_GE(query_int(db, "SELECT count(*) FROM jamming_probes WHERE kind = 'bisect'"), 1);
+    EXPECT_EQ(query_int(db, "SELECT count(*) FROM jamming_probes WHERE kind = 'grid' AND jammed"),
+              1);
+  }
+  // netan analyses the periodic snapshots (whole box, faces on the torus).
+  const auto a = run_process({GN_NETAN, "analyze", "--db", path, "-q"}, dir.file("analyze"));
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  store::Database db(path, store::OpenMode::ReadOnly);
+  EXPECT_EQ(query_int(db, "SELECT count(*) FROM network_metrics"), 2);
+  EXPECT_EQ(query_int(db, "SELECT count(*) FROM network_metrics m JOIN snapshots s"
+                          " USING (snapshot_id) WHERE m.n_nodes != s.n_particles"),
+            0);
+}
+
+TEST(Compress, ResumeAfterAKillReproducesTheUninterruptedRunExactly) {
+  TempDir dir;
+  const std::vector<std::string> params = {"--phi", "0.7,0.74,0.78,0.8,0.82,0.84,0.86",
+                                           "--seed", "3"};
+  const std::string whole = dir.file("whole.db");
+  ASSERT_EQ(run_process(compress(whole, params), dir.file("whole")).exit_code, 0);
+
+  const std::string cut = dir.file("cut.db");
+  {
+    Process p(compress(cut, params), dir.file("cut1"));
+    // Kill it (SIGKILL: no clean-up) once a few snapshots are stored, mid-run.
+    while (p.running() && stored_snapshots(cut) < 3)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    ASSERT_TRUE(p.running()) << "the run finished before it could be killed";
+    p.kill_hard();
+    p.wait();
+  }
+  EXPECT_LT(stored_snapshots(cut), 7);
+  const auto resumed = run_process(compress(cut, params), dir.file("cut2"));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("resuming after snapshot"), std::string::npos) << resumed.out;
+  expect_identical(dump(whole), dump(cut));
+
+  // The finished run is reported and not redone, with the same parameters or by id.
+  const std::string before = gn::testing::read_bytes(cut);
+  const auto again = run_process(compress(cut, params), dir.file("cut3"));
+  EXPECT_EQ(again.exit_code, 0);
+  EXPECT_NE(again.out.find("already finished"), std::string::npos) << again.out;
+  const auto by_id = run_process({GN_COMPRESS, "--db", cut, "--resume", "1"}, dir.file("cut4"));
+  EXPECT_EQ(by_id.exit_code, 0);
+  EXPECT_NE(by_id.out.find("already finished"), std::string::npos) << by_id.out;
+  EXPECT_EQ(stored_snapshots(cut), 7);
+}
+
+TEST(Compress, ContinuousModeStoresUnrelaxedSnapshotsOfTheSameTrajectory) {
+  TempDir dir;
+  const std::string path = dir.file("c.db");
+  const auto r = run_process(compress(path, {"--phi", "0.8,0.85", "--mode", "continuous"}),
+                             dir.file("run"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  store::Database db(path, store::OpenMode::ReadOnly);
+  EXPECT_EQ(query_int(db, "SELECT count(*) FROM snapshots WHERE relax_time = 0"), 2);
+  EXPECT_EQ(query_int(db, "SELECT count(*) FROM run_params WHERE name = 'mode' AND"
+                          " value = 'continuous'"),
+            1);
+}
+
+}  // namespace
+}  // namespace gn
