@@ -6,10 +6,12 @@
 #include <vector>
 
 #include "gn/core/rng.hpp"
+#include "gn/dem/world.hpp"
 #include "gn/network/graph.hpp"
 #include "gn/network/packing.hpp"
 #include "gn/network/shortest_paths.hpp"
 #include "gn/network/snapshot_analysis.hpp"
+#include "settled_bed.hpp"
 
 namespace {
 
@@ -58,6 +60,30 @@ void BM_AnalyzeSnapshot512(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_AnalyzeSnapshot512)->Unit(benchmark::kMicrosecond);
+
+// The same analysis as `netan analyze` with its defaults on a real tapped-bed packing: the
+// paper's settled 512-grain deposit (every contact with its force, walls included), topology
+// over the whole bed, force metrics over the force slab (10 d high, centred 10 d above the
+// floor). BM_AnalyzeSnapshot512 is the harder case of a force region as large as the bed.
+void BM_AnalyzeTappedSnapshot512(benchmark::State& state) {
+  const gn::dem::World& bed = gn::bench::settled_bed();
+  Packing p;
+  p.x = bed.particles().x;
+  p.y = bed.particles().y;
+  p.r = bed.particles().r;
+  for (const auto& c : bed.contacts())
+    p.contacts.push_back({c.i, c.j, c.fn, c.ft, gn::Vec2(c.cx, c.cy)});
+  gn::network::AnalysisConfig cfg;
+  cfg.force_region = gn::network::Region::slab(5.0, 15.0);
+  for (auto _ : state) {
+    gn::network::SnapshotAnalysis a(p, cfg);
+    a.run();
+    benchmark::DoNotOptimize(a.report().contact.paths.sum_dist);
+  }
+  state.counters["snapshots/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_AnalyzeTappedSnapshot512)->Unit(benchmark::kMicrosecond);
 
 // <l> and D alone on the same contact network, for comparison with igraph / NetworkX.
 void BM_AllPairs512(benchmark::State& state) {
