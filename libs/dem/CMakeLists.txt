@@ -1,9 +1,11 @@
 # gn::dem: soft-disk DEM (contact law, neighbour search, walls, integrator, equilibrium,
-# tap protocol, packing fraction). Knows nothing of SQLite or graphs.
+# tap protocol, packing fraction; periodic box and compression protocol). Knows nothing of
+# SQLite or graphs.
 gn_add_library(dem
   SOURCES
     src/particles.cpp
     src/cell_list.cpp
+    src/pair_list.cpp
     src/world.cpp
     src/equilibrium.cpp
     src/tap_protocol.cpp

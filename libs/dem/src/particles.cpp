@@ -1,4 +1,4 @@
-// Particle arrays: appending, resizing, masses.
+// Particle arrays: appending, resizing, masses, kinetic energy.
 #include "gn/dem/particles.hpp"
 
 #include <numbers>
@@ -26,6 +26,15 @@ void Particles::set_masses(double density) {
     inv_mass[k] = 1.0 / m;
     inv_inertia[k] = 2.0 / (m * r[k] * r[k]);
   }
+}
+
+double kinetic_energy(const Particles& p) {
+  double e = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    e += 0.5 * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]) / p.inv_mass[k];
+    e += 0.5 * p.omega[k] * p.omega[k] / p.inv_inertia[k];
+  }
+  return e;
 }
 
 }  // namespace gn::dem

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "gn/core/error.hpp"
+#include "integrator.hpp"
+#include "pair_forces.hpp"
 
 namespace gn::dem {
 namespace {
@@ -22,25 +24,8 @@ World::World(const WorldConfig& config, Particles particles, BoxState box, bool 
 }
 
 void World::rebuild_pairs() {
-  const auto fresh = cell_list_pairs(p_, config_.skin);
-  std::vector<Pair> next;
-  next.reserve(fresh.size());
-  // Both lists are sorted by (i, j): carry the spring of every pair that survives.
   // A pair that drops out is farther apart than R_i + R_j + skin/2, so not touching.
-  auto old = pairs_.begin();
-  for (const auto& [i, j] : fresh) {
-    while (old != pairs_.end() && (old->i < i || (old->i == i && old->j < j))) {
-      GN_ASSERT(!old->touching);
-      ++old;
-    }
-    if (old != pairs_.end() && old->i == i && old->j == j) {
-      next.push_back(*old);
-      ++old;
-    } else {
-      next.push_back(Pair{i, j, 0.0, 0.0, 0.0, false});
-    }
-  }
-  pairs_ = std::move(next);
+  pairs_ = carry_springs(pairs_, cell_list_pairs(p_, config_.skin));
   x_ref_ = p_.x;
   y_ref_ = p_.y;
   box_ref_y_ = box_.y;
@@ -104,58 +89,7 @@ void World::wall_forces(std::size_t k) {
 }
 
 void World::pair_forces() {
-  // Local copies: the stores into the pair records below could otherwise alias the law's
-  // parameters, which the compiler would then reload for every pair.
-  const double dt = config_.dt;
-  const ContactLaw law = law_;
-  int coincident = 0;  // checked after the loop, so the loop needs no exception path
-  double* __restrict const fx = p_.fx.data();
-  double* __restrict const fy = p_.fy.data();
-  double* __restrict const tq = p_.torque.data();
-  const double* __restrict const x = p_.x.data();
-  const double* __restrict const y = p_.y.data();
-  const double* __restrict const vx = p_.vx.data();
-  const double* __restrict const vy = p_.vy.data();
-  const double* __restrict const w = p_.omega.data();
-  const double* __restrict const rad = p_.r.data();
-  for (Pair& c : pairs_) {
-    const std::uint32_t i = c.i, j = c.j;
-    const double dx = x[i] - x[j], dy = y[i] - y[j];
-    const double reach = rad[i] + rad[j];
-    const double d2 = dx * dx + dy * dy;
-    if (d2 >= reach * reach) {
-      if (c.touching) c = Pair{i, j, 0.0, 0.0, 0.0, false};
-      continue;
-    }
-    coincident |= static_cast<int>(d2 == 0.0);
-    const double d = std::sqrt(d2);
-    const double inv_d = 1.0 / d;
-    const double nx = dx * inv_d, ny = dy * inv_d;
-    const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
-    const ContactKinematics kin{reach - d, dvx * nx + dvy * ny,
-                                -dvx * ny + dvy * nx - (rad[i] * w[i] + rad[j] * w[j])};
-    double xi = c.xi;
-    const ContactForce f = law.evaluate(kin, dt, xi);
-    c.xi = xi;
-    c.fn = f.fn;
-    c.ft = f.ft;
-    c.touching = true;
-    const double fxc = f.fn * nx - f.ft * ny;
-    const double fyc = f.fn * ny + f.ft * nx;
-    fx[i] += fxc;
-    fy[i] += fyc;
-    fx[j] -= fxc;
-    fy[j] -= fyc;
-    tq[i] -= rad[i] * f.ft;
-    tq[j] -= rad[j] * f.ft;
-  }
-  if (coincident) {
-    for (const Pair& c : pairs_) {
-      const double dx = x[c.i] - x[c.j], dy = y[c.i] - y[c.j];
-      if (dx * dx + dy * dy == 0.0)
-        runtime_error("particles {} and {} have the same centre", c.i, c.j);
-    }
-  }
+  detail::add_pair_forces(pairs_, p_, law_, config_.dt, detail::PlainSeparation{});
 }
 
 const std::vector<double>& World::weights() {
@@ -189,49 +123,6 @@ void World::compute_forces() {
   pair_forces();
 }
 
-namespace {
-
-/// First half of a velocity-Verlet step for arrays of length n: v += F/m dt/2, x += v dt;
-/// then the forces are reset to gravity alone (fused here to save a pass). Returns whether some
-/// grain is now farther than sqrt(limit2) from its reference position.
-bool kick_drift(std::size_t n, double dt, double* __restrict x, double* __restrict y,
-                double* __restrict th, double* __restrict vx, double* __restrict vy,
-                double* __restrict w, double* __restrict fx, double* __restrict fy,
-                double* __restrict tq, const double* __restrict im, const double* __restrict ii,
-                const double* __restrict weight, const double* __restrict xr,
-                const double* __restrict yr, double limit2) {
-  const double half = 0.5 * dt;
-  double far = 0.0;  // count of grains beyond the limit, as a double to vectorise with the rest
-  for (std::size_t k = 0; k < n; ++k) {
-    vx[k] += half * fx[k] * im[k];
-    vy[k] += half * fy[k] * im[k];
-    w[k] += half * tq[k] * ii[k];
-    x[k] += dt * vx[k];
-    y[k] += dt * vy[k];
-    th[k] += dt * w[k];
-    fx[k] = 0.0;
-    fy[k] = -weight[k];
-    tq[k] = 0.0;
-    const double ddx = x[k] - xr[k], ddy = y[k] - yr[k];
-    far += ddx * ddx + ddy * ddy > limit2 ? 1.0 : 0.0;
-  }
-  return far > 0.0;
-}
-
-/// Second half of a velocity-Verlet step: v += F/m dt/2.
-void kick(std::size_t n, double dt, double* __restrict vx, double* __restrict vy,
-          double* __restrict w, const double* __restrict fx, const double* __restrict fy,
-          const double* __restrict tq, const double* __restrict im, const double* __restrict ii) {
-  const double half = 0.5 * dt;
-  for (std::size_t k = 0; k < n; ++k) {
-    vx[k] += half * fx[k] * im[k];
-    vy[k] += half * fy[k] * im[k];
-    w[k] += half * tq[k] * ii[k];
-  }
-}
-
-}  // namespace
-
 void World::step(const BoxState& box_next) {
   Particles& p = p_;
   const std::size_t n = p.size();
@@ -239,33 +130,24 @@ void World::step(const BoxState& box_next) {
   // Rebuild the pair list once some grain has moved more than skin/2 since the last build:
   // then no pair outside the list can have come into contact.
   const bool moved_far =
-      kick_drift(n, config_.dt, p.x.data(), p.y.data(), p.theta.data(), p.vx.data(), p.vy.data(),
-                 p.omega.data(), p.fx.data(), p.fy.data(), p.torque.data(), p.inv_mass.data(),
-                 p.inv_inertia.data(), weight, x_ref_.data(), y_ref_.data(),
-                 0.25 * config_.skin * config_.skin);
+      detail::kick_drift(n, config_.dt, p.x.data(), p.y.data(), p.theta.data(), p.vx.data(),
+                         p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(), p.torque.data(),
+                         p.inv_mass.data(), p.inv_inertia.data(), weight, x_ref_.data(),
+                         y_ref_.data(), 0.25 * config_.skin * config_.skin);
   box_ = box_next;
   const double box_moved = box_.y - box_ref_y_;
   if (moved_far || stale_lists_ || box_moved * box_moved > 0.25 * config_.skin * config_.skin)
     rebuild_pairs();
   wall_pass();
   pair_forces();
-  kick(n, config_.dt, p.vx.data(), p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(),
-       p.torque.data(), p.inv_mass.data(), p.inv_inertia.data());
+  detail::kick(n, config_.dt, p.vx.data(), p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(),
+               p.torque.data(), p.inv_mass.data(), p.inv_inertia.data());
   ++steps_;
 }
 
 std::vector<ContactRecord> World::contacts() const {
   std::vector<ContactRecord> out;
-  for (const Pair& c : pairs_) {
-    if (!c.touching) continue;
-    const double dx = p_.x[c.i] - p_.x[c.j], dy = p_.y[c.i] - p_.y[c.j];
-    const double d = std::sqrt(dx * dx + dy * dy);
-    const double overlap = p_.r[c.i] + p_.r[c.j] - d;
-    // Contact point: on the line of centres, in the middle of the overlap.
-    const double a = (p_.r[c.i] - 0.5 * overlap) / d;
-    out.push_back({static_cast<std::int32_t>(c.i), static_cast<std::int32_t>(c.j), c.fn, c.ft, c.xi,
-                   p_.x[c.i] - a * dx, p_.y[c.i] - a * dy});
-  }
+  detail::append_pair_contacts(pairs_, p_, detail::PlainSeparation{}, out);
   for (std::size_t k = 0; k < p_.size(); ++k) {
     for (int w = kFloor; w <= kRight; ++w) {
       const WallSpring& s = walls_[3 * k + static_cast<std::size_t>(w)];
@@ -283,11 +165,7 @@ std::vector<ContactRecord> World::contacts() const {
 
 std::vector<int> World::contact_counts() const {
   std::vector<int> count(p_.size(), 0);
-  for (const Pair& c : pairs_) {
-    if (!c.touching) continue;
-    ++count[c.i];
-    ++count[c.j];
-  }
+  add_contact_counts(pairs_, count);
   for (std::size_t k = 0; k < p_.size(); ++k)
     for (int w = kFloor; w <= kRight; ++w)
       if (walls_[3 * k + static_cast<std::size_t>(w)].touching) ++count[k];
@@ -306,27 +184,10 @@ void World::restore_springs(const std::vector<ContactRecord>& stored) {
       wall_touching_[static_cast<std::size_t>(s.i)] = 1;
       continue;
     }
-    const auto key = IndexPair(static_cast<std::uint32_t>(s.i), static_cast<std::uint32_t>(s.j));
-    const auto it =
-        std::lower_bound(pairs_.begin(), pairs_.end(), key, [](const Pair& c, const IndexPair& k) {
-          return c.i < k.first || (c.i == k.first && c.j < k.second);
-        });
-    if (it == pairs_.end() || it->i != key.first || it->j != key.second)
-      runtime_error("stored contact ({}, {}) is not between neighbouring grains", s.i, s.j);
-    it->xi = s.xi;
-    it->fn = s.fn;
-    it->ft = s.ft;
-    it->touching = true;
+    detail::restore_pair_spring(pairs_, s);
   }
 }
 
-double World::kinetic_energy() const {
-  double e = 0.0;
-  for (std::size_t k = 0; k < p_.size(); ++k) {
-    e += 0.5 * (p_.vx[k] * p_.vx[k] + p_.vy[k] * p_.vy[k]) / p_.inv_mass[k];
-    e += 0.5 * p_.omega[k] * p_.omega[k] / p_.inv_inertia[k];
-  }
-  return e;
-}
+double World::kinetic_energy() const { return dem::kinetic_energy(p_); }
 
 }  // namespace gn::dem

@@ -29,6 +29,9 @@ struct Particles {
   void set_masses(double density);
 };
 
+/// Kinetic energy of the disks, translational plus rotational [m g d], summed by index.
+[[nodiscard]] double kinetic_energy(const Particles& p);
+
 /// Mass per unit area for which a grain of diameter 1 has mass 1.
 inline constexpr double kUnitDensity = 4.0 / 3.14159265358979323846;
 

@@ -7,6 +7,7 @@
 
 #include "gn/dem/cell_list.hpp"
 #include "gn/dem/contact_law.hpp"
+#include "gn/dem/pair_list.hpp"
 #include "gn/dem/particles.hpp"
 
 namespace gn::dem {
@@ -85,12 +86,6 @@ class World {
   [[nodiscard]] std::uint64_t rebuilds() const { return rebuilds_; }
 
  private:
-  struct Pair {
-    std::uint32_t i, j;
-    double xi;  ///< tangential spring, 0 while not touching
-    double fn, ft;
-    bool touching;
-  };
   struct WallSpring {
     double xi = 0.0, fn = 0.0, ft = 0.0;
     bool touching = false;
@@ -109,7 +104,7 @@ class World {
   BoxState box_;
   std::uint64_t steps_ = 0;
   std::uint64_t rebuilds_ = 0;
-  std::vector<Pair> pairs_;                  ///< sorted by (i, j)
+  std::vector<TrackedPair> pairs_;           ///< sorted by (i, j)
   std::vector<WallSpring> walls_;            ///< 3 per grain: floor, left, right
   std::vector<std::uint8_t> wall_touching_;  ///< per grain: any wall spring live (fast skip)
   std::vector<double> weight_;               ///< m g per grain
