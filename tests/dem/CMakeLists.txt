@@ -9,4 +9,5 @@ gn_add_test(dem_test
     tap_protocol_test.cpp
     equilibrium_test.cpp
     determinism_test.cpp
+    periodic_cell_list_test.cpp
   LIBS gn::dem)
