@@ -7,6 +7,8 @@ gn_add_library(dem
     src/cell_list.cpp
     src/pair_list.cpp
     src/world.cpp
+    src/periodic_world.cpp
+    src/compression.cpp
     src/equilibrium.cpp
     src/tap_protocol.cpp
     src/packing_fraction.cpp

@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "gn/core/vec.hpp"
 #include "gn/dem/contact_law.hpp"
+#include "gn/dem/pair_list.hpp"
 #include "gn/dem/particles.hpp"
 #include "gn/dem/world.hpp"
 
@@ -16,8 +18,13 @@ struct PeriodicConfig {
   ContactParams contact;  ///< contact law (the paper's values by default; mu is an option)
   double dt = 1.0e-4;     ///< time step
   double skin = 0.1;      ///< Verlet-list skin [d]
-  /// Background viscous damping: every grain feels -drag m v and -drag I omega. 0 during
-  /// compression; Compressor::relax() switches it on to bring rattlers to rest.
+  /// Background viscous damping: every grain feels -drag m v and -drag I omega (evaluated,
+  /// like the contact damping, with the half-step velocity). 0 during compression; relax()
+  /// switches it on to bring rattlers to rest. Why: without gravity a grain that has lost
+  /// its contacts (a rattler) keeps its velocity forever, and the only other dissipation is
+  /// in the contacts; the drag ends free flight and damps the slow collective modes of a
+  /// packing near jamming, so that relaxation reaches rest in a few 1/drag. It acts on
+  /// velocities only, so the relaxed (static) forces do not depend on it.
   double drag = 0.0;
 };
 
@@ -43,8 +50,13 @@ class PeriodicWorld {
 
   /// Advances one step at the current box side.
   void step();
+  /// Advances one step during which the box side changes to `side_next`: kick, drift, the
+  /// affine map of the centres to the new side (as set_side), forces, kick. One force
+  /// evaluation per step (set_side then step() would need two); compression uses it.
+  void step(double side_next);
   /// Changes the box side to `side` and maps every centre affinely, x -> x side/L (velocities
-  /// unchanged: they are peculiar velocities). The forces are recomputed for the new state.
+  /// unchanged: they are peculiar velocities). The forces are recomputed for the new state
+  /// (no time passes: the springs are not advanced). The side must exceed 2 (2 R_max + skin).
   void set_side(double side);
   /// Changes the background drag (relaxation on, compression off).
   void set_drag(double drag);
@@ -69,10 +81,34 @@ class PeriodicWorld {
   [[nodiscard]] double max_speed() const;
   /// Total linear momentum (tests: conserved without drag).
   [[nodiscard]] Vec2 momentum() const;
+  /// Number of neighbour-list rebuilds so far (diagnostics and benchmarks).
+  [[nodiscard]] std::uint64_t rebuilds() const { return rebuilds_; }
 
  private:
+  void check_side(double side) const;
+  /// Maps centres and reference positions by side/side_ and wraps them into the new box.
+  void remap(double side);
+  /// How far a grain may move from its reference position, once the box has the given side,
+  /// before a pair outside the list could touch (the skin less what compression used up).
+  [[nodiscard]] double displacement_limit(double side) const;
+  [[nodiscard]] bool moved_beyond(double limit) const;
+  void rebuild_pairs();
+  void add_drag();
+  void evaluate_forces();  ///< forces of the current state without advancing the springs
+
+  PeriodicConfig config_;
+  ContactLaw law_;
+  Particles p_;
   double side_ = 0.0;
-  // implementation's choice
+  double side_ref_ = 0.0;  ///< side at the last rebuild
+  double r_max_ = 0.0;
+  double grain_area_ = 0.0;  ///< sum of pi r^2, by index
+  std::uint64_t steps_ = 0;
+  std::uint64_t rebuilds_ = 0;
+  std::vector<TrackedPair> pairs_;  ///< sorted by (i, j)
+  std::vector<double> x_ref_,
+      y_ref_;                      ///< centres at the last rebuild, mapped and wrapped with them
+  std::vector<double> no_weight_;  ///< zeros: the integrator's force reset without gravity
 };
 
 }  // namespace gn::dem
