@@ -10,4 +10,8 @@ gn_add_test(dem_test
     equilibrium_test.cpp
     determinism_test.cpp
     periodic_cell_list_test.cpp
+    periodic_world_test.cpp
+    compression_test.cpp
+    jamming_test.cpp
+    compression_determinism_test.cpp
   LIBS gn::dem)

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <cstring>
 #include <numbers>
 #include <vector>
 
@@ -11,40 +10,13 @@
 #include "gn/dem/equilibrium.hpp"
 #include "gn/dem/tap_protocol.hpp"
 #include "gn/dem/world.hpp"
+#include "test_support.hpp"
 
 namespace gn::dem {
 namespace {
 
-// FNV-1a (64 bit) over raw bytes.
-class Fnv1a {
- public:
-  void add(const void* data, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(data);
-    for (std::size_t k = 0; k < n; ++k) {
-      h_ ^= b[k];
-      h_ *= 0x100000001b3ull;
-    }
-  }
-  void add(const std::vector<double>& v) { add(v.data(), v.size() * sizeof(double)); }
-  [[nodiscard]] std::uint64_t value() const { return h_; }
-
- private:
-  std::uint64_t h_ = 0xcbf29ce484222325ull;
-};
-
-std::uint64_t state_hash(const World& w) {
-  Fnv1a h;
-  const Particles& p = w.particles();
-  for (const auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.theta, &p.omega}) h.add(*v);
-  for (const ContactRecord& c : w.contacts()) {
-    h.add(&c.i, sizeof c.i);
-    h.add(&c.j, sizeof c.j);
-    h.add(&c.xi, sizeof c.xi);
-  }
-  const std::uint64_t steps = w.steps();
-  h.add(&steps, sizeof steps);
-  return h.value();
-}
+using test::expect_bit_identical;
+using test::state_hash;
 
 WorldConfig small_box() {
   WorldConfig c;
@@ -70,33 +42,6 @@ World seeded_run() {
   EquilibriumDetector tap_det(quick);
   for (int k = 0; k < 2; ++k) tap(w, TapParams{4.0, 0.5 * std::numbers::pi}, tap_det);
   return w;
-}
-
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
-
-void expect_bit_identical(const World& a, const World& b) {
-  const Particles &p = a.particles(), &q = b.particles();
-  EXPECT_TRUE(same_bits(p.x, q.x));
-  EXPECT_TRUE(same_bits(p.y, q.y));
-  EXPECT_TRUE(same_bits(p.vx, q.vx));
-  EXPECT_TRUE(same_bits(p.vy, q.vy));
-  EXPECT_TRUE(same_bits(p.theta, q.theta));
-  EXPECT_TRUE(same_bits(p.omega, q.omega));
-  EXPECT_TRUE(same_bits(p.fx, q.fx));
-  EXPECT_TRUE(same_bits(p.fy, q.fy));
-  EXPECT_TRUE(same_bits(p.torque, q.torque));
-  const auto ca = a.contacts(), cb = b.contacts();
-  ASSERT_EQ(ca.size(), cb.size());
-  for (std::size_t k = 0; k < ca.size(); ++k) {
-    EXPECT_EQ(ca[k].i, cb[k].i);
-    EXPECT_EQ(ca[k].j, cb[k].j);
-    EXPECT_EQ(std::memcmp(&ca[k].xi, &cb[k].xi, sizeof(double)), 0);
-    EXPECT_EQ(std::memcmp(&ca[k].fn, &cb[k].fn, sizeof(double)), 0);
-    EXPECT_EQ(std::memcmp(&ca[k].ft, &cb[k].ft, sizeof(double)), 0);
-  }
-  EXPECT_EQ(a.steps(), b.steps());
 }
 
 TEST(Determinism, SameSeedGivesBitIdenticalRunsInProcess) {

@@ -1,11 +1,17 @@
-// Small builders shared by the gn::dem tests: one-grain and two-grain scenes in the paper units.
+// Small builders shared by the gn::dem tests: one-grain and two-grain scenes in the paper units,
+// random periodic starts, and the state hash and bit comparison of the determinism tests.
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
+#include "gn/dem/compression.hpp"
 #include "gn/dem/particles.hpp"
+#include "gn/dem/periodic_world.hpp"
 #include "gn/dem/world.hpp"
 
 namespace gn::dem::test {
@@ -67,6 +73,83 @@ inline OscillatorRun integrate_clipped_oscillator(double m_eff, const ContactPar
     t += h;
   } while (x > 0.0);
   return {-v, t};
+}
+
+/// A PeriodicWorld on the random bidisperse start (BidisperseParams defaults: phi 0.45,
+/// ratio 1.4) of n grains and the given seed.
+inline PeriodicWorld dilute_periodic(int n, std::uint64_t seed, const PeriodicConfig& config = {}) {
+  BidisperseParams grains;
+  grains.n = n;
+  grains.seed = seed;
+  const PeriodicState start = random_periodic(grains);
+  return PeriodicWorld(config, start.particles, start.side);
+}
+
+/// FNV-1a (64 bit) over raw bytes: the state hashes of the determinism tests.
+class Fnv1a {
+ public:
+  void add(const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < n; ++k) {
+      h_ ^= b[k];
+      h_ *= 0x100000001b3ull;
+    }
+  }
+  void add(const std::vector<double>& v) { add(v.data(), v.size() * sizeof(double)); }
+  [[nodiscard]] std::uint64_t value() const { return h_; }
+
+ private:
+  std::uint64_t h_ = 0xcbf29ce484222325ull;
+};
+
+inline bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+/// Hash of a world's state: positions, velocities, angles, spins, the contacts with their
+/// springs, the box side (periodic worlds only) and the step count. For a World the bytes
+/// hashed are those the committed hash of determinism_test.cpp was made from.
+template <typename AnyWorld>
+std::uint64_t state_hash(const AnyWorld& w) {
+  Fnv1a h;
+  const Particles& p = w.particles();
+  for (const auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.theta, &p.omega}) h.add(*v);
+  for (const ContactRecord& c : w.contacts()) {
+    h.add(&c.i, sizeof c.i);
+    h.add(&c.j, sizeof c.j);
+    h.add(&c.xi, sizeof c.xi);
+  }
+  if constexpr (requires { w.side(); }) {
+    const double side = w.side();
+    h.add(&side, sizeof side);
+  }
+  const std::uint64_t steps = w.steps();
+  h.add(&steps, sizeof steps);
+  return h.value();
+}
+
+/// Two worlds in the same state bit for bit: every particle array (forces included), every
+/// contact with its spring and force, the box side (periodic worlds), the step count.
+template <typename AnyWorld>
+void expect_bit_identical(const AnyWorld& a, const AnyWorld& b) {
+  const Particles &p = a.particles(), &q = b.particles();
+  for (const auto member :
+       {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy, &Particles::theta,
+        &Particles::omega, &Particles::fx, &Particles::fy, &Particles::torque})
+    EXPECT_TRUE(same_bits(p.*member, q.*member));
+  const auto ca = a.contacts(), cb = b.contacts();
+  ASSERT_EQ(ca.size(), cb.size());
+  for (std::size_t k = 0; k < ca.size(); ++k) {
+    EXPECT_EQ(ca[k].i, cb[k].i);
+    EXPECT_EQ(ca[k].j, cb[k].j);
+    EXPECT_EQ(std::memcmp(&ca[k].xi, &cb[k].xi, sizeof(double)), 0);
+    EXPECT_EQ(std::memcmp(&ca[k].fn, &cb[k].fn, sizeof(double)), 0);
+    EXPECT_EQ(std::memcmp(&ca[k].ft, &cb[k].ft, sizeof(double)), 0);
+  }
+  if constexpr (requires { a.side(); }) {
+    EXPECT_EQ(a.side(), b.side());
+  }
+  EXPECT_EQ(a.steps(), b.steps());
 }
 
 }  // namespace gn::dem::test
