@@ -21,17 +21,31 @@ double wrap_coordinate(double x, double side) {
   return x < 0.0 ? 0.0 : x;
 }
 
-/// A coordinate that is at most one side outside [0, side) brought back, with its reference
-/// position shifted alike (so the displacement x - ref is unchanged). When x + side rounds
-/// to side (x a hair below 0), the second test undoes the shift: x is then 0, a rounding away.
-inline void wrap_with_reference(double& x, double& ref, double side) {
-  if (x < 0.0) {
-    x += side;
-    ref += side;
+/// Centres at most one side outside [0, side) scaled by `scale` (1 when the box is not
+/// changing) and brought back into [0, side), their reference positions scaled and shifted
+/// alike (so the displacements x - ref are unchanged). When x + side rounds to side (x a hair
+/// below 0) the second pass takes it to 0, a rounding away from its value. Two passes of
+/// branch-free selects: GCC vectorises each (not one loop with both, nor `x >= side`, whose
+/// select it keeps as a branch under -ftrapping-math; `x - side >= 0` is the same test, as
+/// the difference of two distinct doubles never rounds to 0).
+void scale_and_wrap(std::size_t n, double scale, double side, double* __restrict x,
+                    double* __restrict xr, double* __restrict y, double* __restrict yr) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const double vx = x[k] * scale, vy = y[k] * scale;
+    const double ux = vx < 0.0 ? side : 0.0;
+    const double uy = vy < 0.0 ? side : 0.0;
+    x[k] = vx + ux;
+    xr[k] = xr[k] * scale + ux;
+    y[k] = vy + uy;
+    yr[k] = yr[k] * scale + uy;
   }
-  if (x >= side) {
-    x -= side;
-    ref -= side;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double dx = x[k] - side >= 0.0 ? side : 0.0;
+    const double dy = y[k] - side >= 0.0 ? side : 0.0;
+    x[k] -= dx;
+    xr[k] -= dx;
+    y[k] -= dy;
+    yr[k] -= dy;
   }
 }
 
@@ -92,19 +106,7 @@ bool PeriodicWorld::moved_beyond(double limit) const {
 
 void PeriodicWorld::remap(double side) {
   const double scale = side / side_;
-  const std::size_t n = p_.size();
-  double* __restrict const x = p_.x.data();
-  double* __restrict const y = p_.y.data();
-  double* __restrict const xr = x_ref_.data();
-  double* __restrict const yr = y_ref_.data();
-  for (std::size_t k = 0; k < n; ++k) {
-    x[k] *= scale;
-    y[k] *= scale;
-    xr[k] *= scale;
-    yr[k] *= scale;
-    wrap_with_reference(x[k], xr[k], side);
-    wrap_with_reference(y[k], yr[k], side);
-  }
+  scale_and_wrap(p_.size(), scale, side, p_.x.data(), x_ref_.data(), p_.y.data(), y_ref_.data());
   side_ = side;
 }
 
@@ -143,14 +145,7 @@ void PeriodicWorld::step(double side_next) {
       n, config_.dt, p.x.data(), p.y.data(), p.theta.data(), p.vx.data(), p.vy.data(),
       p.omega.data(), p.fx.data(), p.fy.data(), p.torque.data(), p.inv_mass.data(),
       p.inv_inertia.data(), no_weight_.data(), x_ref_.data(), y_ref_.data(), limit2);
-  if (side_next != side_) {
-    remap(side_next);
-  } else {
-    for (std::size_t k = 0; k < n; ++k) {
-      wrap_with_reference(p.x[k], x_ref_[k], side_);
-      wrap_with_reference(p.y[k], y_ref_[k], side_);
-    }
-  }
+  remap(side_next);  // (scale 1 when the side stays: the centres are only wrapped)
   if (moved_far) rebuild_pairs();
   add_drag();
   detail::add_pair_forces(pairs_, p_, law_, config_.dt, detail::MinimumImage(side_));
