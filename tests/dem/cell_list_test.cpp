@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -108,7 +109,10 @@ TEST_P(PairSearch, AllParticlesInOneRowOrColumn) {
 }
 
 INSTANTIATE_TEST_SUITE_P(CellListAndBruteForce, PairSearch,
-                         ::testing::Values(&cell_list_pairs, &brute_force_pairs));
+                         ::testing::Values(&cell_list_pairs, &brute_force_pairs),
+                         [](const auto& param) {
+                           return std::string(param.index == 0 ? "CellList" : "BruteForce");
+                         });
 
 // World contacts vs. an independent overlap test. Key (i, j) with j < 0 for walls.
 using Key = std::pair<std::int32_t, std::int32_t>;

@@ -4,6 +4,7 @@
 // on and near the edges and corners.
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 #include "gn/core/rng.hpp"
@@ -80,7 +81,10 @@ TEST_P(PeriodicPairSearch, FindsPairsOnlyAcrossTheEdge) {
 }
 
 INSTANTIATE_TEST_SUITE_P(CellListAndBruteForce, PeriodicPairSearch,
-                         ::testing::Values(&periodic_cell_list_pairs, &periodic_brute_force_pairs));
+                         ::testing::Values(&periodic_cell_list_pairs, &periodic_brute_force_pairs),
+                         [](const auto& param) {
+                           return std::string(param.index == 0 ? "CellList" : "BruteForce");
+                         });
 
 }  // namespace
 }  // namespace gn::dem

@@ -43,8 +43,12 @@ struct Stress {
 /// depend on neighbour-list rebuilds (bit-exact resume, as World).
 class PeriodicWorld {
  public:
-  /// Takes the particles as they are (centres are wrapped into [0, side)). If
-  /// `forces_valid` is false the initial forces are computed; if true the stored ones are used.
+  /// Takes the particles as they are (centres are wrapped into [0, side), as they are again
+  /// after every step). If `forces_valid` is false the initial forces are computed for the
+  /// state as it is, without advancing the springs (no time passes; World's first
+  /// evaluation advances them by one step); if true the stored ones are used. The drag in
+  /// force is config.drag, so a world rebuilt from config() and a copy of the state goes on
+  /// with the drag it had.
   PeriodicWorld(const PeriodicConfig& config, Particles particles, double side,
                 bool forces_valid = false);
 
