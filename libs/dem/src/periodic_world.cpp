@@ -126,7 +126,7 @@ void PeriodicWorld::evaluate_forces() {
   std::fill(p_.torque.begin(), p_.torque.end(), 0.0);
   add_drag();
   // dt = 0: the springs keep their length (no time passes), only the Coulomb cap applies.
-  detail::add_pair_forces(pairs_, p_, law_, 0.0, detail::MinimumImage(side_));
+  detail::add_pair_forces(pairs_, p_, law_, 0.0, detail::MinimumImage(side_), pair_scratch_);
 }
 
 void PeriodicWorld::step() { step(side_); }
@@ -148,7 +148,7 @@ void PeriodicWorld::step(double side_next) {
   remap(side_next);  // (scale 1 when the side stays: the centres are only wrapped)
   if (moved_far) rebuild_pairs();
   add_drag();
-  detail::add_pair_forces(pairs_, p_, law_, config_.dt, detail::MinimumImage(side_));
+  detail::add_pair_forces(pairs_, p_, law_, config_.dt, detail::MinimumImage(side_), pair_scratch_);
   detail::kick(n, config_.dt, p.vx.data(), p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(),
                p.torque.data(), p.inv_mass.data(), p.inv_inertia.data());
   ++steps_;
@@ -200,13 +200,15 @@ void PeriodicWorld::restore_springs(const std::vector<ContactRecord>& stored) {
 Stress PeriodicWorld::stress() const {
   Stress s;
   const detail::MinimumImage image(side_);
-  for (const TrackedPair& c : pairs_) {
-    if (!c.touching) continue;
-    double lx = p_.x[c.i] - p_.x[c.j], ly = p_.y[c.i] - p_.y[c.j];
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    if (!pairs_.touching[k]) continue;
+    const std::uint32_t i = pairs_.i[k], j = pairs_.j[k];
+    double lx = p_.x[i] - p_.x[j], ly = p_.y[i] - p_.y[j];
     image(lx, ly);
     const double d = std::sqrt(lx * lx + ly * ly);
     const double nx = lx / d, ny = ly / d;
-    const double fx = c.fn * nx - c.ft * ny, fy = c.fn * ny + c.ft * nx;
+    const double fn = pairs_.fn[k], ft = pairs_.ft[k];
+    const double fx = fn * nx - ft * ny, fy = fn * ny + ft * nx;
     s.xx += lx * fx;
     s.xy += lx * fy;
     s.yx += ly * fx;

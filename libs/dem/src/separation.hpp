@@ -1,12 +1,19 @@
 // How the separation r_i - r_j of two centres is taken: in an open box as it is, on a periodic
-// square as the minimum image. Shared by the neighbour search and the force loops.
+// square as the minimum image. Shared by the neighbour search and the force loops; each rule
+// also acts on four separations at once (AVX2 vectors) for the SIMD pair kernel, with the same
+// result per lane as the scalar rule.
 #pragma once
+
+#include "simd.hpp"
 
 namespace gn::dem::detail {
 
 /// Separation of an open box: r_i - r_j as it is.
 struct PlainSeparation {
   void operator()(double& /*dx*/, double& /*dy*/) const {}
+#if GN_DEM_HAVE_AVX2
+  GN_DEM_AVX2 void operator()(__m256d& /*dx*/, __m256d& /*dy*/) const {}
+#endif
 };
 
 /// Separation on the periodic square of side `side`, for centres in [0, side): the minimum
@@ -28,6 +35,21 @@ struct MinimumImage {
       dy += side;
     }
   }
+#if GN_DEM_HAVE_AVX2
+  /// The same per lane: both shifted values are computed and the one the scalar branches
+  /// would take is selected (the comparisons are on the unshifted difference, as above).
+  GN_DEM_AVX2 void operator()(__m256d& dx, __m256d& dy) const {
+    dx = wrap(dx);
+    dy = wrap(dy);
+  }
+  GN_DEM_AVX2 __m256d wrap(__m256d d) const {
+    const __m256d s = _mm256_set1_pd(side);
+    const __m256d above = _mm256_cmp_pd(d, _mm256_set1_pd(half), _CMP_GT_OQ);
+    const __m256d below = _mm256_cmp_pd(d, _mm256_set1_pd(-half), _CMP_LT_OQ);
+    const __m256d shifted_down = _mm256_blendv_pd(d, _mm256_sub_pd(d, s), above);
+    return _mm256_blendv_pd(shifted_down, _mm256_add_pd(d, s), below);  // (never both)
+  }
+#endif
 };
 
 }  // namespace gn::dem::detail

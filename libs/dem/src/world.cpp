@@ -89,7 +89,7 @@ void World::wall_forces(std::size_t k) {
 }
 
 void World::pair_forces() {
-  detail::add_pair_forces(pairs_, p_, law_, config_.dt, detail::PlainSeparation{});
+  detail::add_pair_forces(pairs_, p_, law_, config_.dt, detail::PlainSeparation{}, pair_scratch_);
 }
 
 const std::vector<double>& World::weights() {

@@ -109,7 +109,8 @@ class PeriodicWorld {
   double grain_area_ = 0.0;  ///< sum of pi r^2, by index
   std::uint64_t steps_ = 0;
   std::uint64_t rebuilds_ = 0;
-  std::vector<TrackedPair> pairs_;  ///< sorted by (i, j)
+  PairList pairs_;                    ///< sorted by (i, j)
+  std::vector<double> pair_scratch_;  ///< working memory of the pair-force kernel
   std::vector<double> x_ref_,
       y_ref_;                      ///< centres at the last rebuild, mapped and wrapped with them
   std::vector<double> no_weight_;  ///< zeros: the integrator's force reset without gravity

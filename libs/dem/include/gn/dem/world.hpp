@@ -104,7 +104,8 @@ class World {
   BoxState box_;
   std::uint64_t steps_ = 0;
   std::uint64_t rebuilds_ = 0;
-  std::vector<TrackedPair> pairs_;           ///< sorted by (i, j)
+  PairList pairs_;                           ///< sorted by (i, j)
+  std::vector<double> pair_scratch_;         ///< working memory of the pair-force kernel
   std::vector<WallSpring> walls_;            ///< 3 per grain: floor, left, right
   std::vector<std::uint8_t> wall_touching_;  ///< per grain: any wall spring live (fast skip)
   std::vector<double> weight_;               ///< m g per grain
