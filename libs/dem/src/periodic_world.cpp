@@ -9,6 +9,7 @@
 #include "integrator.hpp"
 #include "pair_forces.hpp"
 #include "separation.hpp"
+#include "simd.hpp"
 
 namespace gn::dem {
 namespace {
@@ -28,7 +29,7 @@ double wrap_coordinate(double x, double side) {
 /// branch-free selects: GCC vectorises each (not one loop with both, nor `x >= side`, whose
 /// select it keeps as a branch under -ftrapping-math; `x - side >= 0` is the same test, as
 /// the difference of two distinct doubles never rounds to 0).
-void scale_and_wrap(std::size_t n, double scale, double side, double* __restrict x,
+GN_DEM_AVX2_CLONES void scale_and_wrap(std::size_t n, double scale, double side, double* __restrict x,
                     double* __restrict xr, double* __restrict y, double* __restrict yr) {
   for (std::size_t k = 0; k < n; ++k) {
     const double vx = x[k] * scale, vy = y[k] * scale;
@@ -131,7 +132,7 @@ void PeriodicWorld::evaluate_forces() {
 
 void PeriodicWorld::step() { step(side_); }
 
-void PeriodicWorld::step(double side_next) {
+GN_DEM_AVX2_CLONES void PeriodicWorld::step(double side_next) {
   if (side_next != side_) check_side(side_next);
   Particles& p = p_;
   const std::size_t n = p.size();

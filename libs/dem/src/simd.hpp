@@ -8,8 +8,14 @@
 #define GN_DEM_HAVE_AVX2 1
 /// Compiles a function for AVX2 (no FMA: -ffp-contract=off would forbid contraction anyway).
 #define GN_DEM_AVX2 __attribute__((target("avx2")))
+/// Compiles a function twice, for AVX2 and for the default target, and picks one when the
+/// program loads (by the CPU): for the loops over grains that GCC vectorises by itself, which
+/// it then does four doubles at a time instead of two. Element-wise loops give the same bits
+/// either way (no FMA, no reassociation without -ffast-math).
+#define GN_DEM_AVX2_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define GN_DEM_HAVE_AVX2 0
+#define GN_DEM_AVX2_CLONES
 #endif
 
 namespace gn::dem::detail {

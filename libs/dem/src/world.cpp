@@ -7,6 +7,7 @@
 #include "gn/core/error.hpp"
 #include "integrator.hpp"
 #include "pair_forces.hpp"
+#include "simd.hpp"
 
 namespace gn::dem {
 namespace {
@@ -123,7 +124,7 @@ void World::compute_forces() {
   pair_forces();
 }
 
-void World::step(const BoxState& box_next) {
+GN_DEM_AVX2_CLONES void World::step(const BoxState& box_next) {
   Particles& p = p_;
   const std::size_t n = p.size();
   const double* const weight = weights().data();
