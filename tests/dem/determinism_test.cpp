@@ -17,6 +17,7 @@ namespace {
 
 using test::expect_bit_identical;
 using test::state_hash;
+using test::tap_box;
 
 WorldConfig small_box() {
   WorldConfig c;
@@ -66,15 +67,6 @@ constexpr std::uint64_t kCommittedHash = 0x6d2c394132030b42ull;
 TEST(Determinism, MatchesCommittedHash) {
   const std::uint64_t h = state_hash(seeded_run());
   EXPECT_EQ(h, kCommittedHash) << "actual: 0x" << std::hex << h << "ull";
-}
-
-// Drives the box by hand along a tap, so a run can be cut mid-tap (box moving).
-BoxState tap_box(std::uint64_t k, double dt) {
-  const TapParams tp{4.0, 0.5 * std::numbers::pi};
-  const double t = static_cast<double>(k) * dt, w = 2.0 * std::numbers::pi * tp.nu;
-  if (t >= 0.5 / tp.nu) return BoxState{};
-  const double a = tp.amplitude(1.0);
-  return BoxState{a * std::sin(w * t), a * w * std::cos(w * t)};
 }
 
 // Resume invariant: a World rebuilt from a stored state (particles with their forces, the

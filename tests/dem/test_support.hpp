@@ -4,14 +4,17 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <numbers>
 #include <vector>
 
 #include "gn/dem/compression.hpp"
 #include "gn/dem/particles.hpp"
 #include "gn/dem/periodic_world.hpp"
+#include "gn/dem/tap_protocol.hpp"
 #include "gn/dem/world.hpp"
 
 namespace gn::dem::test {
@@ -73,6 +76,16 @@ inline OscillatorRun integrate_clipped_oscillator(double m_eff, const ContactPar
     t += h;
   } while (x > 0.0);
   return {-v, t};
+}
+
+/// The box of a Gamma = 4 tap (the paper's nu) at step k, as dem::tap moves it: for driving a
+/// World by hand along a tap, so that a run can be cut or inspected mid-tap (box moving).
+inline BoxState tap_box(std::uint64_t k, double dt) {
+  const TapParams tp{4.0, 0.5 * std::numbers::pi};
+  const double t = static_cast<double>(k) * dt, w = 2.0 * std::numbers::pi * tp.nu;
+  if (t >= 0.5 / tp.nu) return BoxState{};
+  const double a = tp.amplitude(1.0);
+  return BoxState{a * std::sin(w * t), a * w * std::cos(w * t)};
 }
 
 /// A PeriodicWorld on the random bidisperse start (BidisperseParams defaults: phi 0.45,

@@ -255,6 +255,9 @@ GN_DEM_AVX2 inline void pair_contacts(const PairKinematics4& c, const ContactLaw
 ///   as the scalar loop's skip, branch-free.
 /// * A pair that is not touching gets zeros, as the scalar loop's reset does; one that was not
 ///   touching already held zeros (PairList's invariant).
+/// (Only a NaN, i.e. a simulation already broken, may come out with another payload: the
+/// compiler may order the operands of a scalar add either way.) tests/dem/pair_forces_test.cpp
+/// compares the two kernels bit for bit on tapped and compressed packings.
 template <typename Separation>
 GN_DEM_AVX2 bool avx2_pair_forces(PairList& pairs, Particles& p, const ContactLaw& contact_law,
                                   double dt, const Separation separation,
