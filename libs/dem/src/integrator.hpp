@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 namespace gn::dem::detail {
 
@@ -18,7 +19,10 @@ inline bool kick_drift(std::size_t n, double dt, double* __restrict x, double* _
                        const double* __restrict ii, const double* __restrict weight,
                        const double* __restrict xr, const double* __restrict yr, double limit2) {
   const double half = 0.5 * dt;
-  double far = 0.0;  // count of grains beyond the limit, as a double to vectorise with the rest
+  // Count of grains beyond the limit, as a 64-bit integer (the width of the doubles, so the
+  // loop vectorises): a floating-point sum would be reduced in order, one lane after the
+  // other, a chain of dependent adds that slowed the whole loop.
+  std::int64_t far = 0;
   for (std::size_t k = 0; k < n; ++k) {
     vx[k] += half * fx[k] * im[k];
     vy[k] += half * fy[k] * im[k];
@@ -30,9 +34,9 @@ inline bool kick_drift(std::size_t n, double dt, double* __restrict x, double* _
     fy[k] = -weight[k];
     tq[k] = 0.0;
     const double ddx = x[k] - xr[k], ddy = y[k] - yr[k];
-    far += ddx * ddx + ddy * ddy > limit2 ? 1.0 : 0.0;
+    far += ddx * ddx + ddy * ddy > limit2 ? 1 : 0;
   }
-  return far > 0.0;
+  return far > 0;
 }
 
 /// Second half of a velocity-Verlet step: v += F/m dt/2.

@@ -19,7 +19,6 @@ constexpr int kFloor = 0, kLeft = 1, kRight = 2;
 World::World(const WorldConfig& config, Particles particles, BoxState box, bool forces_valid)
     : config_(config), law_{config.contact}, p_(std::move(particles)), box_(box) {
   walls_.assign(3 * p_.size(), WallSpring{});
-  wall_touching_.assign(p_.size(), 0);
   rebuild_pairs();
   if (!forces_valid) compute_forces();
 }
@@ -30,63 +29,68 @@ void World::rebuild_pairs() {
   x_ref_ = p_.x;
   y_ref_ = p_.y;
   box_ref_y_ = box_.y;
-  // Grains within R + skin of a wall. Until the next rebuild no grain moves more than skin/2
-  // and the box (floor) moves less than skin/2, so no other grain can reach a wall.
-  wall_candidates_.clear();
+  // Per wall, the grains within R + skin of it or touching it. Until the next rebuild no grain
+  // moves more than skin/2 and the box (floor) moves less than skin/2, so no other grain can
+  // reach the wall.
+  for (std::vector<std::uint32_t>& list : wall_candidates_) list.clear();
   for (std::size_t k = 0; k < p_.size(); ++k) {
     const double reach = p_.r[k] + config_.skin;
-    if (p_.y[k] - box_.y < reach || p_.x[k] < reach || config_.width - p_.x[k] < reach ||
-        wall_touching_[k])
-      wall_candidates_.push_back(static_cast<std::uint32_t>(k));
+    const WallSpring* const s = &walls_[3 * k];
+    const auto id = static_cast<std::uint32_t>(k);
+    if (p_.y[k] - box_.y < reach || s[kFloor].touching) wall_candidates_[kFloor].push_back(id);
+    if (p_.x[k] < reach || s[kLeft].touching) wall_candidates_[kLeft].push_back(id);
+    if (config_.width - p_.x[k] < reach || s[kRight].touching)
+      wall_candidates_[kRight].push_back(id);
   }
   stale_lists_ = false;
   ++rebuilds_;
 }
 
-void World::wall_forces(std::size_t k) {
+template <int W>
+void World::wall_forces() {
   // Floor at y = box.y (n = +y, t = -x), walls at x = 0 (n = +x, t = +y) and
-  // x = width (n = -x, t = -y); all move with the box velocity (0, box.v). Each branch is
-  // F = fn n + ft t written out for its n; torque on the grain -R ft.
-  const double r = p_.r[k];
-  const double dt = config_.dt;
-  WallSpring* const s = &walls_[3 * k];
-  const double x = p_.x[k], y = p_.y[k];
-  const double spin = r * p_.omega[k];
-  const double floor_overlap = r - (y - box_.y);
-  if (floor_overlap > 0.0) {
-    const ContactForce f =
-        law_.evaluate({floor_overlap, p_.vy[k] - box_.v, -p_.vx[k] - spin}, dt, s[kFloor].xi);
-    s[kFloor] = {s[kFloor].xi, f.fn, f.ft, true};
-    p_.fx[k] -= f.ft;
-    p_.fy[k] += f.fn;
+  // x = width (n = -x, t = -y); all move with the box velocity (0, box.v). Each wall's
+  // F = fn n + ft t is written out for its n; torque on the grain -R ft. The walls take turns
+  // (floor, left, right), so each grain still adds its wall forces in that order.
+  const double dt = config_.dt, floor_y = box_.y, box_v = box_.v, width = config_.width;
+  for (const std::uint32_t k : wall_candidates_[W]) {
+    const double r = p_.r[k];
+    WallSpring& s = walls_[3 * k + W];
+    double overlap;
+    if constexpr (W == kFloor) {
+      overlap = r - (p_.y[k] - floor_y);
+    } else if constexpr (W == kLeft) {
+      overlap = r - p_.x[k];
+    } else {
+      overlap = r - (width - p_.x[k]);
+    }
+    if (!(overlap > 0.0)) {
+      if (s.touching) s = WallSpring{};
+      continue;
+    }
+    const double spin = r * p_.omega[k];
+    ContactKinematics kin{};
+    if constexpr (W == kFloor) {
+      kin = {overlap, p_.vy[k] - box_v, -p_.vx[k] - spin};
+    } else if constexpr (W == kLeft) {
+      kin = {overlap, p_.vx[k], (p_.vy[k] - box_v) - spin};
+    } else {
+      kin = {overlap, -p_.vx[k], -(p_.vy[k] - box_v) - spin};
+    }
+    const ContactForce f = law_.evaluate(kin, dt, s.xi);
+    s = {s.xi, f.fn, f.ft, true};
+    if constexpr (W == kFloor) {
+      p_.fx[k] -= f.ft;
+      p_.fy[k] += f.fn;
+    } else if constexpr (W == kLeft) {
+      p_.fx[k] += f.fn;
+      p_.fy[k] += f.ft;
+    } else {
+      p_.fx[k] -= f.fn;
+      p_.fy[k] -= f.ft;
+    }
     p_.torque[k] -= r * f.ft;
-  } else if (s[kFloor].touching) {
-    s[kFloor] = WallSpring{};
   }
-  const double left_overlap = r - x;
-  if (left_overlap > 0.0) {
-    const ContactForce f =
-        law_.evaluate({left_overlap, p_.vx[k], (p_.vy[k] - box_.v) - spin}, dt, s[kLeft].xi);
-    s[kLeft] = {s[kLeft].xi, f.fn, f.ft, true};
-    p_.fx[k] += f.fn;
-    p_.fy[k] += f.ft;
-    p_.torque[k] -= r * f.ft;
-  } else if (s[kLeft].touching) {
-    s[kLeft] = WallSpring{};
-  }
-  const double right_overlap = r - (config_.width - x);
-  if (right_overlap > 0.0) {
-    const ContactForce f =
-        law_.evaluate({right_overlap, -p_.vx[k], -(p_.vy[k] - box_.v) - spin}, dt, s[kRight].xi);
-    s[kRight] = {s[kRight].xi, f.fn, f.ft, true};
-    p_.fx[k] -= f.fn;
-    p_.fy[k] -= f.ft;
-    p_.torque[k] -= r * f.ft;
-  } else if (s[kRight].touching) {
-    s[kRight] = WallSpring{};
-  }
-  wall_touching_[k] =
-      static_cast<std::uint8_t>(s[kFloor].touching | s[kLeft].touching | s[kRight].touching);
 }
 
 void World::pair_forces() {
@@ -103,14 +107,9 @@ const std::vector<double>& World::weights() {
 }
 
 void World::wall_pass() {
-  const double width = config_.width, floor_y = box_.y;
-  for (const std::uint32_t k : wall_candidates_) {
-    const double r = p_.r[k], x = p_.x[k];
-    // (The same expressions as the overlaps in wall_forces, so no contact is ever skipped.)
-    const bool near_wall =
-        (r - (p_.y[k] - floor_y) > 0.0) | (r - x > 0.0) | (r - (width - x) > 0.0);
-    if (near_wall || wall_touching_[k]) wall_forces(k);
-  }
+  wall_forces<kFloor>();
+  wall_forces<kLeft>();
+  wall_forces<kRight>();
 }
 
 void World::compute_forces() {
@@ -182,7 +181,6 @@ void World::restore_springs(const std::vector<ContactRecord>& stored) {
         runtime_error("stored contact ({}, {}) names no grain or wall", s.i, s.j);
       walls_[3 * static_cast<std::size_t>(s.i) + static_cast<std::size_t>(w)] =
           WallSpring{s.xi, s.fn, s.ft, true};
-      wall_touching_[static_cast<std::size_t>(s.i)] = 1;
       continue;
     }
     detail::restore_pair_spring(pairs_, s);

@@ -2,6 +2,7 @@
 // under gravity. Owns the particle state, the contact histories and the time step.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -94,8 +95,10 @@ class World {
   void rebuild_pairs();
   void compute_forces();  ///< gravity + walls + pairs, with the current positions/velocities
   void wall_pass();       ///< wall forces of the grains near a wall
+  /// Forces of wall `W` (kFloor, kLeft, kRight in world.cpp) on its candidate grains.
+  template <int W>
+  void wall_forces();
   const std::vector<double>& weights();  ///< m g per grain, recomputed after mutable_particles()
-  void wall_forces(std::size_t k);
   void pair_forces();
 
   WorldConfig config_;
@@ -104,17 +107,16 @@ class World {
   BoxState box_;
   std::uint64_t steps_ = 0;
   std::uint64_t rebuilds_ = 0;
-  PairList pairs_;                           ///< sorted by (i, j)
-  std::vector<double> pair_scratch_;         ///< working memory of the pair-force kernel
-  std::vector<WallSpring> walls_;            ///< 3 per grain: floor, left, right
-  std::vector<std::uint8_t> wall_touching_;  ///< per grain: any wall spring live (fast skip)
-  std::vector<double> weight_;               ///< m g per grain
+  PairList pairs_;                    ///< sorted by (i, j)
+  std::vector<double> pair_scratch_;  ///< working memory of the pair-force kernel
+  std::vector<WallSpring> walls_;     ///< 3 per grain: floor, left, right
+  std::vector<double> weight_;        ///< m g per grain
   bool weights_valid_ = false;
   bool stale_lists_ = false;  ///< state edited from outside: rebuild before the next forces
   std::vector<double> x_ref_, y_ref_;  ///< positions at the last rebuild
   double box_ref_y_ = 0.0;             ///< box position at the last rebuild
-  std::vector<std::uint32_t>
-      wall_candidates_;  ///< grains that may touch a wall before the next rebuild
+  /// Per wall (floor, left, right), the grains that may touch it before the next rebuild.
+  std::array<std::vector<std::uint32_t>, 3> wall_candidates_;
 };
 
 }  // namespace gn::dem
