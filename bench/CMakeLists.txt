@@ -22,3 +22,6 @@ gn_add_executable(make_lammps_bed SOURCES make_lammps_bed.cpp DEPS gn_bench_bed 
 
 # Measures phi_J of one compression (random start, probe grid, bisection); see the file.
 gn_add_executable(jamming_point SOURCES jamming_point.cpp DEPS gn::dem)
+
+# The benchmarks' work in fixed amounts, for callgrind instruction counts (see the file).
+gn_add_executable(fixed_work SOURCES fixed_work.cpp DEPS gn_bench_bed gn::dem)
