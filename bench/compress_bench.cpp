@@ -5,38 +5,26 @@
 //                        (PeriodicWorld::step(side_next)): what compress does between probes.
 //
 // Counters as BM_Step512 (tap_bench.cpp): items_per_second = particle-steps per second,
-// ns_per_particle_step its inverse in ns (wall clock, timed work only). The packing is made once
-// per process (not timed, a few seconds): random start at phi 0.5, compressed at rate 2e-2 to
-// 0.83, then at 1e-3 to 0.84 so that its contacts are those of a slow compression. The world
-// goes on compressing across iterations (1000 steps each shrink phi by only 2e-4 relative).
+// ns_per_particle_step its inverse in ns (wall clock, timed work only). The packing
+// (gn::bench::compressed_packing, settled_bed.hpp) is made once per process (not timed, a few
+// seconds): random start at phi 0.5, compressed at rate 2e-2 to 0.83, then at 1e-3 to 0.84 so
+// that its contacts are those of a slow compression. The world goes on compressing across
+// iterations (1000 steps each shrink phi by only 2e-4 relative).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cstdint>
 
-#include "gn/dem/compression.hpp"
 #include "gn/dem/periodic_world.hpp"
+#include "settled_bed.hpp"
 
 namespace {
 
 namespace dem = gn::dem;
 using Clock = std::chrono::steady_clock;
 
-const dem::PeriodicWorld& compressed_bed() {
-  static const dem::PeriodicWorld bed = [] {
-    dem::BidisperseParams grains;  // n 1024, ratio 1.4, seed 1
-    grains.phi_start = 0.5;
-    const dem::PeriodicState start = dem::random_periodic(grains);
-    dem::PeriodicWorld world(dem::PeriodicConfig{}, start.particles, start.side);
-    dem::change_phi(world, 0.83, 2e-2);
-    dem::change_phi(world, 0.84, 1e-3);
-    return world;
-  }();
-  return bed;
-}
-
 void BM_CompressStep1024(benchmark::State& state) {
-  dem::PeriodicWorld world = compressed_bed();
+  dem::PeriodicWorld world = gn::bench::compressed_packing();
   const auto n = static_cast<double>(world.particles().size());
   const auto steps_per_iteration = static_cast<std::uint64_t>(state.range(0));
   const double shrink = 1.0 - 1e-3 * world.config().dt;  // true strain rate 1e-3

@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <string_view>
 
-#include "gn/dem/compression.hpp"
 #include "gn/dem/equilibrium.hpp"
 #include "gn/dem/periodic_world.hpp"
 #include "gn/dem/tap_protocol.hpp"
@@ -41,23 +40,12 @@ constexpr int kSteps = 2000;
   for (int s = 0; s < kSteps; ++s) world.step(world.side() * shrink);
 }
 
-/// The start of BM_CompressStep1024 (compress_bench.cpp).
-dem::PeriodicWorld compressed_bed() {
-  dem::BidisperseParams grains;
-  grains.phi_start = 0.5;
-  const dem::PeriodicState start = dem::random_periodic(grains);
-  dem::PeriodicWorld world(dem::PeriodicConfig{}, start.particles, start.side);
-  dem::change_phi(world, 0.83, 2e-2);
-  dem::change_phi(world, 0.84, 1e-3);
-  return world;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string_view mode = argc > 1 ? argv[1] : "";
   if (mode == "compress") {
-    dem::PeriodicWorld world = compressed_bed();
+    dem::PeriodicWorld world = gn::bench::compressed_packing();
     measure_compress(world);
     std::printf("compress: %d steps, x[0] %.17g\n", kSteps, world.particles().x[0]);
     return 0;

@@ -1,5 +1,6 @@
 #include "settled_bed.hpp"
 
+#include "gn/dem/compression.hpp"
 #include "gn/dem/equilibrium.hpp"
 
 namespace gn::bench {
@@ -31,6 +32,19 @@ const dem::World& settled_bed(dem::RelaxResult* relax) {
   static const Bed bed = make_bed();  // thread-safe one-time initialisation
   if (relax != nullptr) *relax = bed.relax;
   return bed.world;
+}
+
+const dem::PeriodicWorld& compressed_packing() {
+  static const dem::PeriodicWorld packing = [] {
+    dem::BidisperseParams grains;  // n 1024, ratio 1.4, seed 1
+    grains.phi_start = 0.5;
+    const dem::PeriodicState start = dem::random_periodic(grains);
+    dem::PeriodicWorld world(dem::PeriodicConfig{}, start.particles, start.side);
+    dem::change_phi(world, 0.83, 2e-2);
+    dem::change_phi(world, 0.84, 1e-3);
+    return world;
+  }();
+  return packing;
 }
 
 }  // namespace gn::bench

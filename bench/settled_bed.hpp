@@ -1,9 +1,11 @@
-// The benchmark bed: the paper's 512-grain random deposit, settled once per process.
+// The benchmarks' starting states, each made once per process: the paper's 512-grain random
+// deposit, settled, and the 1024-grain periodic packing compressed near jamming.
 #pragma once
 
 #include <cstdint>
 
 #include "gn/dem/deposit.hpp"
+#include "gn/dem/periodic_world.hpp"
 #include "gn/dem/tap_protocol.hpp"
 #include "gn/dem/world.hpp"
 
@@ -19,5 +21,10 @@ inline constexpr std::uint64_t kBedSeed = 1;
 /// computed on first use (a few seconds) and kept for the life of the process.
 /// `relax` reports how the settling went.
 [[nodiscard]] const dem::World& settled_bed(dem::RelaxResult* relax = nullptr);
+
+/// The start of BM_CompressStep1024: 1024 bidisperse grains (BidisperseParams defaults, seed 1)
+/// from a random start at phi 0.5, compressed at rate 2e-2 to 0.83, then at 1e-3 to 0.84 so that
+/// its contacts are those of a slow compression. Made on first use (a few seconds).
+[[nodiscard]] const dem::PeriodicWorld& compressed_packing();
 
 }  // namespace gn::bench
