@@ -3,13 +3,23 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <string_view>
 #include <type_traits>
 
 #include "gn/core/error.hpp"
 
 namespace gn::tapsim {
+namespace {
+
+bool is_optional(std::string_view name) {
+  return std::find(std::begin(kOptionalParams), std::end(kOptionalParams), name) !=
+         std::end(kOptionalParams);
+}
+
+}  // namespace
 
 void Config::validate() const {
   if (db.empty()) usage_error("--db must name a file");
@@ -37,6 +47,7 @@ void Config::validate() const {
     usage_error("--max-relax must be positive, got {}", equilibrium.max_relax);
   if (!(deposit_fraction > 0.0 && deposit_fraction < 0.6))
     usage_error("--deposit-fraction must be in (0, 0.6), got {}", deposit_fraction);
+  if (init_run < 0) usage_error("--init-run must be a run id (> 0) or 0, got {}", init_run);
   if (progress_every < 0.0) usage_error("--progress-every must be >= 0, got {}", progress_every);
 }
 
@@ -45,13 +56,19 @@ store::Params to_params(Config c) {
   visit_run_params(c, [&](const char* name, const auto& value, const char*) {
     out[name] = fmt::format("{}", value);  // shortest round-trip form for doubles
   });
+  const Config defaults;
+  if (c.init_run == defaults.init_run) out.erase("init-run");
   return out;
 }
 
 void from_params(Config& c, const store::Params& params) {
+  c.init_run = Config{}.init_run;  // an optional parameter absent from params has its default
   visit_run_params(c, [&](const char* name, auto& value, const char*) {
     const auto it = params.find(name);
-    if (it == params.end()) runtime_error("stored run has no parameter '{}'", name);
+    if (it == params.end()) {
+      if (!is_optional(name)) runtime_error("stored run has no parameter '{}'", name);
+      return;
+    }
     const std::string& text = it->second;
     using T = std::remove_reference_t<decltype(value)>;
     T parsed{};

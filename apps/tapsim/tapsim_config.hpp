@@ -20,11 +20,14 @@ struct Config {
   bool quiet = false;
 
   // The run's parameters (stored in run_params; equal parameters = the same run).
-  std::int64_t n = 512;                ///< number of grains
-  double radius = 0.5;                 ///< grain radius [d]
-  std::int64_t taps = 1000;            ///< taps after the deposit (paper: 500 + 500)
-  std::uint64_t seed = 1;              ///< seed of the random deposit
-  double deposit_fraction = 0.35;      ///< area fraction of the column the deposit falls from
+  std::int64_t n = 512;            ///< number of grains
+  double radius = 0.5;             ///< grain radius [d]
+  std::int64_t taps = 1000;        ///< taps after the deposit (paper: 500 + 500)
+  std::uint64_t seed = 1;          ///< seed of the random deposit
+  double deposit_fraction = 0.35;  ///< area fraction of the column the deposit falls from
+  /// Start from the last snapshot of this finished tapsim run of the same database instead of
+  /// a random deposit (0: deposit). Used to anneal: a chain of runs at decreasing Gamma.
+  std::int64_t init_run = 0;
   dem::TapParams tap;                  ///< Gamma, nu
   dem::WorldConfig world;              ///< contact law, dt, gravity, width, skin
   dem::EquilibriumParams equilibrium;  ///< detector thresholds
@@ -57,7 +60,14 @@ void visit_run_params(Config& c, Visitor&& v) {
   v("v-tol", c.equilibrium.v_tol, "largest speed of a load-bearing grain at equilibrium");
   v("max-relax", c.equilibrium.max_relax, "relaxation time cap [sqrt(d/g)], flagged if hit");
   v("deposit-fraction", c.deposit_fraction, "area fraction of the initial dilute column");
+  v("init-run", c.init_run,
+    "start from the last snapshot of this finished tapsim run (same database) instead of a "
+    "random deposit; 0: deposit");
 }
+
+/// Run parameters stored only when they differ from their default, so that the runs of
+/// earlier versions (which did not have them) keep their parameters and still resume.
+inline constexpr const char* kOptionalParams[] = {"init-run"};
 
 /// The run parameters as stored in run_params.
 store::Params to_params(Config c);

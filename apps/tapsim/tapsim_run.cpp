@@ -47,6 +47,47 @@ void warn_if_capped(const dem::RelaxResult& relax, std::int64_t seq, double max_
                seq, max_relax);
 }
 
+/// Stores a snapshot; the run's last one also marks it finished (atomically).
+void write_snapshot(store::SnapshotStore& snaps, const store::Snapshot& snap, bool last) {
+  if (last) {
+    snaps.write_final(snap);
+  } else {
+    snaps.write(snap);
+  }
+}
+
+/// The world of a stored snapshot: grains, springs and last forces as stored, so that going on
+/// from it gives what the run that stored it would have done next.
+dem::World world_from(const Config& config, const store::Snapshot& snap, std::uint64_t steps) {
+  dem::World world(config.world, app::particles_from_rows(snap.particles, dem::kUnitDensity),
+                   dem::BoxState{}, true);
+  world.restore_springs(app::contacts_from_rows(snap.contacts));
+  world.set_steps(steps);
+  return world;
+}
+
+/// The packing --init-run starts from: the last snapshot of that finished tapsim run, which
+/// must have this run's N and box width. Checked before anything is written.
+store::Snapshot initial_packing(const Config& config, store::RunStore& runs,
+                                store::SnapshotStore& snaps) {
+  const std::int64_t id = config.init_run;
+  const auto found = runs.get(id);
+  if (!found || found->tool != "tapsim")
+    usage_error("--init-run {}: database '{}' has no tapsim run {}", id, config.db, id);
+  if (found->status != "finished")
+    usage_error("--init-run {}: run {} is not finished (status '{}'); finish it first", id, id,
+                found->status);
+  auto last = snaps.last(id);
+  if (!last) usage_error("--init-run {}: run {} has no snapshot", id, id);
+  const auto& m = last->meta;
+  if (m.n_particles != config.n || m.box_width != config.world.width || m.box_height)
+    usage_error(
+        "--init-run {}: run {} has N = {} in a box {} wide, this run asks for --n {} "
+        "--width {}",
+        id, id, m.n_particles, m.box_width, config.n, config.world.width);
+  return std::move(*last);
+}
+
 }  // namespace
 
 int run(Config config) {
@@ -67,7 +108,10 @@ int run(Config config) {
     from_params(config, runs.params(found->run_id));
     config.validate();
     run_id = found->run_id;
-  } else {
+  }
+  std::optional<store::Snapshot> start;
+  if (config.init_run != 0) start = initial_packing(config, runs, snaps);
+  if (!config.resume) {
     const auto found = runs.find("tapsim", to_params(config));
     if (found && found->status == "finished") {
       fmt::print("run {} with these parameters is already finished in '{}'; nothing to do\n",
@@ -77,7 +121,6 @@ int run(Config config) {
     if (found) run_id = found->run_id;
   }
 
-  const double density = dem::kUnitDensity;
   std::optional<dem::World> world;
   std::int64_t seq = 0;
   if (run_id != 0) {
@@ -85,10 +128,7 @@ int run(Config config) {
     const auto last = snaps.last(run_id);
     if (last) {
       seq = last->meta.seq;
-      world.emplace(config.world, app::particles_from_rows(last->particles, density),
-                    dem::BoxState{}, true);
-      world->restore_springs(app::contacts_from_rows(last->contacts));
-      world->set_steps(static_cast<std::uint64_t>(last->meta.steps));
+      world.emplace(world_from(config, *last, static_cast<std::uint64_t>(last->meta.steps)));
       fmt::print("run {}: resuming after snapshot {} of {}\n", run_id, seq, config.taps);
     } else {
       fmt::print("run {}: resuming (no snapshot stored yet)\n", run_id);
@@ -96,31 +136,48 @@ int run(Config config) {
   } else {
     run_id = runs.create("tapsim", static_cast<std::int64_t>(config.seed),
                          std::string(code_version()), to_params(config));
-    fmt::print("run {}: Gamma = {}, {} taps, N = {}, seed {}\n", run_id, config.tap.gamma,
-               config.taps, config.n, config.seed);
+    fmt::print("run {}: Gamma = {}, {} taps, N = {}, {}\n", run_id, config.tap.gamma, config.taps,
+               config.n,
+               start ? fmt::format("from the last snapshot of run {}", config.init_run)
+                     : fmt::format("seed {}", config.seed));
   }
   std::fflush(stdout);
 
   dem::EquilibriumDetector detector(config.equilibrium);
   if (!world) {
-    dem::DepositParams dep;
-    dep.n = static_cast<int>(config.n);
-    dep.radius = config.radius;
-    dep.width = config.world.width;
-    dep.area_fraction = config.deposit_fraction;
-    dep.seed = config.seed;
-    world.emplace(config.world, dem::random_column(dep));
-    const dem::RelaxResult relax = dem::relax(*world, detector);
-    warn_if_capped(relax, 0, config.equilibrium.max_relax);
-    auto snap = make_snapshot(*world, run_id, 0, 0.0, relax);
-    if (config.taps == 0) {
-      snaps.write_final(snap);
+    // Snapshot 0: the --init-run packing as stored (already in equilibrium, not relaxed again,
+    // this run's clock starting at 0), or a relaxed random deposit.
+    store::Snapshot first;
+    if (start) {
+      world.emplace(world_from(config, *start, 0));
+      first = std::move(*start);
+      first.meta.run_id = run_id;
+      first.meta.seq = 0;
+      first.meta.gamma = 0.0;
+      first.meta.steps = 0;
+      first.meta.sim_time = 0.0;
+      first.meta.relax_time = 0.0;
     } else {
-      snaps.write(snap);
+      dem::DepositParams dep;
+      dep.n = static_cast<int>(config.n);
+      dep.radius = config.radius;
+      dep.width = config.world.width;
+      dep.area_fraction = config.deposit_fraction;
+      dep.seed = config.seed;
+      world.emplace(config.world, dem::random_column(dep));
+      const dem::RelaxResult relax = dem::relax(*world, detector);
+      warn_if_capped(relax, 0, config.equilibrium.max_relax);
+      first = make_snapshot(*world, run_id, 0, 0.0, relax);
     }
-    if (!config.quiet)
-      fmt::print(stderr, "deposit: phi = {:.4f} after {:.1f} time units\n", snap.meta.phi,
-                 relax.relax_time);
+    write_snapshot(snaps, first, config.taps == 0);
+    if (!config.quiet) {
+      if (start)
+        fmt::print(stderr, "start: phi = {:.4f}, the last snapshot of run {}\n", first.meta.phi,
+                   config.init_run);
+      else
+        fmt::print(stderr, "deposit: phi = {:.4f} after {:.1f} time units\n", first.meta.phi,
+                   first.meta.relax_time);
+    }
   }
 
   app::Progress progress("taps", seq, config.taps, config.progress_every, config.quiet);
@@ -129,11 +186,7 @@ int run(Config config) {
     ++seq;
     warn_if_capped(relax, seq, config.equilibrium.max_relax);
     const auto snap = make_snapshot(*world, run_id, seq, config.tap.gamma, relax);
-    if (seq == config.taps) {
-      snaps.write_final(snap);
-    } else {
-      snaps.write(snap);
-    }
+    write_snapshot(snaps, snap, seq == config.taps);
     progress.update(seq, fmt::format("phi {:.4f}  relax {:.1f}", snap.meta.phi, relax.relax_time));
   }
   fmt::print("run {}: finished, {} snapshots in '{}'\n", run_id, seq + 1, config.db);

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "gn/store/database.hpp"
+#include "gn/store/run_store.hpp"
 #include "gn/store/snapshot_store.hpp"
 #include "process.hpp"
 #include "temp_dir.hpp"
@@ -62,15 +63,20 @@ TEST_P(TapsimBadInput, ExitsTwoWithOneLineAndLeavesTheDatabaseUnchanged) {
   EXPECT_EQ(bytes_of(db), before);
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, TapsimBadInput,
-                         ::testing::Values(BadInput{{"--gamma", "4", "--bogus", "1"}, "bogus"},
-                                           BadInput{{"--gamma", "4", "--n", "0"}, "--n"},
-                                           BadInput{{"--gamma", "4", "--n", "-5"}, "-5"},
-                                           BadInput{{"--gamma", "-1"}, "--gamma"},
-                                           BadInput{{"--gamma", "4", "--width", "0.9"}, "0.9"},
-                                           BadInput{{"--gamma", "4", "--taps", "-1"}, "--taps"},
-                                           BadInput{{"--gamma", "four"}, "gamma"},
-                                           BadInput{{"--gamma", "4", "--dt", "0"}, "--dt"}));
+INSTANTIATE_TEST_SUITE_P(
+    Cases, TapsimBadInput,
+    ::testing::Values(BadInput{{"--gamma", "4", "--bogus", "1"}, "bogus"},
+                      BadInput{{"--gamma", "4", "--n", "0"}, "--n"},
+                      BadInput{{"--gamma", "4", "--n", "-5"}, "-5"},
+                      BadInput{{"--gamma", "-1"}, "--gamma"},
+                      BadInput{{"--gamma", "4", "--width", "0.9"}, "0.9"},
+                      BadInput{{"--gamma", "4", "--taps", "-1"}, "--taps"},
+                      BadInput{{"--gamma", "four"}, "gamma"},
+                      BadInput{{"--gamma", "4", "--dt", "0"}, "--dt"},
+                      BadInput{{"--gamma", "2", "--init-run", "-1"}, "--init-run must be"},
+                      BadInput{{"--gamma", "2", "--init-run", "9"}, "no tapsim run 9"},
+                      // run 1 has 24 grains in a 4.39 d box
+                      BadInput{{"--gamma", "2", "--init-run", "1"}, "N = 24"}));
 
 TEST(Tapsim, RefusesFilesThatAreNotItsDatabaseWithoutTouchingThem) {
   TempDir dir;
@@ -239,6 +245,90 @@ TEST(Tapsim, TwoProcessesWritingOneDatabaseBothFinish) {
     EXPECT_EQ(st.column_int(1), 26);
   }
   EXPECT_EQ(runs, 2);
+}
+
+TEST(Tapsim, InitRunStartsFromTheLastSnapshotOfAnotherRunAndStoresIt) {
+  TempDir dir;
+  const std::string db = dir.file("chain.db");
+  ASSERT_EQ(run_process(tapsim(db, {"--gamma", "8", "--taps", "4"}), dir.file("a")).exit_code, 0);
+  const auto r =
+      run_process(tapsim(db, {"--gamma", "2", "--taps", "3", "--init-run", "1"}), dir.file("b"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("run 2: Gamma = 2, 3 taps, N = 24, from the last snapshot of run 1"),
+            std::string::npos)
+      << r.out;
+  store::Database check(db, store::OpenMode::ReadOnly);
+  store::Statement param(check,
+                         "SELECT value FROM run_params WHERE run_id = 2 AND name = 'init-run'");
+  ASSERT_TRUE(param.step());
+  EXPECT_EQ(param.column_text(0), "1");
+  // A run from a deposit does not store the parameter (so runs of earlier versions resume).
+  store::Statement none(check, "SELECT count(*) FROM run_params WHERE name = 'init-run'");
+  none.step();
+  EXPECT_EQ(none.column_int(0), 1);
+  // Snapshot 0 of run 2 is the last snapshot of run 1, grain for grain and contact for contact.
+  store::SnapshotStore snaps(check);
+  const auto from = snaps.last(1);
+  const auto start = snaps.read(snaps.list(2).front().snapshot_id);
+  ASSERT_TRUE(from);
+  EXPECT_EQ(from->meta.seq, 4);
+  EXPECT_EQ(start.meta.seq, 0);
+  EXPECT_EQ(start.meta.phi, from->meta.phi);
+  EXPECT_EQ(start.meta.steps, 0);
+  ASSERT_EQ(start.particles.size(), from->particles.size());
+  for (std::size_t k = 0; k < start.particles.size(); ++k) {
+    EXPECT_EQ(start.particles[k].x, from->particles[k].x);
+    EXPECT_EQ(start.particles[k].vy, from->particles[k].vy);
+  }
+  ASSERT_EQ(start.contacts.size(), from->contacts.size());
+  for (std::size_t k = 0; k < start.contacts.size(); ++k)
+    EXPECT_EQ(start.contacts[k].xi, from->contacts[k].xi);
+  EXPECT_EQ(snaps.list(2).size(), 4u);
+}
+
+TEST(Tapsim, InitRunResumesBitExactlyAndIsPartOfTheRunsIdentity) {
+  TempDir dir;
+  const std::vector<std::string> base = {"--gamma", "8", "--taps", "3"};
+  const std::vector<std::string> params = {"--gamma", "3", "--taps", "25", "--init-run", "1"};
+  const std::string whole = dir.file("whole.db");
+  ASSERT_EQ(run_process(tapsim(whole, base), dir.file("w1")).exit_code, 0);
+  ASSERT_EQ(run_process(tapsim(whole, params), dir.file("w2")).exit_code, 0);
+  const std::string cut = dir.file("cut.db");
+  ASSERT_EQ(run_process(tapsim(cut, base), dir.file("c1")).exit_code, 0);
+  {
+    Process p(tapsim(cut, params), dir.file("c2"));
+    while (p.running() && stored_snapshots(cut) < 4 + 6)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_TRUE(p.running()) << "the run finished before it could be killed";
+    p.kill_hard();
+    p.wait();
+  }
+  const auto resumed = run_process(tapsim(cut, params), dir.file("c3"));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("run 2: resuming after snapshot"), std::string::npos) << resumed.out;
+  expect_identical(dump(whole), dump(cut));
+  // The same Gamma and taps from a deposit is another run.
+  const auto other = run_process(tapsim(cut, {"--gamma", "3", "--taps", "1"}), dir.file("c4"));
+  EXPECT_EQ(other.exit_code, 0);
+  EXPECT_NE(other.out.find("run 3:"), std::string::npos) << other.out;
+}
+
+TEST(Tapsim, InitRunRefusesAnUnfinishedRunWithoutTouchingTheDatabase) {
+  TempDir dir;
+  const std::string db = dir.file("r.db");
+  {
+    // A run that was created but never finished (as after a crash before its first snapshot).
+    store::Database d(db, store::OpenMode::ReadWrite);
+    store::RunStore(d).create("tapsim", 1, "test", {{"gamma", "4"}});
+    d.exec("PRAGMA wal_checkpoint(TRUNCATE)");
+  }
+  const std::string before = bytes_of(db);
+  const auto r =
+      run_process(tapsim(db, {"--gamma", "2", "--taps", "2", "--init-run", "1"}), dir.file("run"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("run 1 is not finished"), std::string::npos) << r.err;
+  EXPECT_EQ(bytes_of(db), before);
 }
 
 }  // namespace
