@@ -6,7 +6,8 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libboost-program-options-dev libfmt-dev libsqlite3-dev sqlite3
-  libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
+  libgtest-dev libgmock-dev libbenchmark-dev
+  gnuplot-nox fonts-dejavu-core librsvg2-bin python3
 )
 
 missing=()

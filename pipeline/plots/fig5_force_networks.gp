@@ -1,0 +1,39 @@
+# Fig. 5: force networks F_n > f* <F_n> against f*: <l>, giant component and polygons, for the
+# jammed compressed packing (left; the densest compressed state) and the tapped states (right;
+# polygons for the densest tapped state). 95% CI over each state's snapshots.
+W = 1200; H = 1200; @TERM
+f = data.'/force_networks.csv'
+nt = states(f, 'tapped'); nc = states(f, 'compressed')
+set multiplot layout 3,2 title 'Fig. 5: force networks against the threshold f^* = F_{th}/⟨F_n⟩ (95% CI)'
+set xlabel 'f^*'
+set xrange [0:3]
+ylabels = "'⟨l⟩ [edges]' 'giant component / grains at f^* = 0'"
+qs = 'l gc'
+# Densest tapped state: the k with the largest phi in the legend order (labels end in phi).
+kt = int(system(sprintf("awk -F, '$1 == \"tapped\" { split($3, a, \"= \"); v = a[3] + 0; if (v > best) { best = v; k = $2 } } END { print k + 0 }' %s", f)))
+do for [row=1:2] {
+  q = word(qs, row); set ylabel word(ylabels, row)
+  set title sprintf('(%c) compressed', row == 1 ? 97 : 99)
+  if (nc > 0) {
+    kc = nc - 1
+    plot f using 'x':(ofq('compressed', kc, q, 'mean')):(ofq('compressed', kc, q, 'ci')) with yerrorlines lt 1 title label(f, 'compressed', kc)
+  } else {
+    set label 1 'no compressed packing in this sweep' at graph 0.5, 0.5 center
+    plot 0 lc rgb 'white' notitle
+    unset label 1
+  }
+  set title sprintf('(%c) tapped', row == 1 ? 98 : 100)
+  plot for [k=0:nt-1] f using 'x':(ofq('tapped', k, q, 'mean')):(ofq('tapped', k, q, 'ci')) with yerrorlines lt k+1 title label(f, 'tapped', k)
+}
+set logscale y; set ylabel 'polygons per packing'; set key top right
+set title '(e) compressed: polygons'
+if (nc > 0) {
+  plot for [s=3:7] f using 'x':(ofq('compressed', nc - 1, sprintf('n%d', s), 'mean')):(ofq('compressed', nc - 1, sprintf('n%d', s), 'ci')) with yerrorlines lt s-2 title sprintf('%d sides', s)
+} else {
+  set label 1 'no compressed packing in this sweep' at graph 0.5, 0.5 center
+  unset logscale y; plot 0 lc rgb 'white' notitle; set logscale y
+  unset label 1
+}
+set title '(f) tapped: polygons, '.label(f, 'tapped', kt)
+plot for [s=3:7] f using 'x':(ofq('tapped', kt, sprintf('n%d', s), 'mean')):(ofq('tapped', kt, sprintf('n%d', s), 'ci')) with yerrorlines lt s-2 title sprintf('%d sides', s)
+unset multiplot

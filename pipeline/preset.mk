@@ -1,0 +1,169 @@
+# The rules of one preset (included by the Makefile when PRESET is set), from runs to report:
+#
+#   runs/*.run        one stamp per tapsim/compress run, holding its run id (the database is the
+#                     real cache: a finished run with the same parameters is not redone, an
+#                     unfinished one resumes, so interrupting and re-running make continues)
+#   analysis.stamp    netan analyze over the database (a no-op for analysed snapshots)
+#   data/*.csv        netan summary and the SQL of sql/ over the sweep's runs (data/runs.csv)
+#   figures/*.svg|png gnuplot scripts of plots/, Fig. 2 from netan render
+#   report.html       report.py
+#
+# Every target depends on exactly what it is made from; data/sweep.key holds the parameters that
+# are not in a file name (DISCARD, FIG2_GAMMA, the run list), rewritten only when they change.
+include $(CURDIR)/presets.mk
+ifeq ($(filter $(PRESET),quick paper tiny),)
+$(error PRESET = '$(PRESET)': not a preset of presets.mk (quick, paper, tiny))
+endif
+
+# The preset's parameters; a variable given on the command line wins over these.
+GAMMAS        := $($(PRESET)_GAMMAS)
+ANNEAL        := $($(PRESET)_ANNEAL)
+TAPS          := $($(PRESET)_TAPS)
+DISCARD       := $($(PRESET)_DISCARD)
+N             := $($(PRESET)_N)
+SEED          := $($(PRESET)_SEED)
+TAPSIM_OPTS   := $($(PRESET)_TAPSIM_OPTS)
+COMPRESS_N    := $($(PRESET)_COMPRESS_N)
+COMPRESS_PHIS := $($(PRESET)_COMPRESS_PHIS)
+COMPRESS_OPTS := $($(PRESET)_COMPRESS_OPTS)
+FIG2_GAMMA    := $($(PRESET)_FIG2_GAMMA)
+PROGRESS_EVERY ?= 30
+
+OUT  := $(RESULTS)/$(PRESET)
+DB   := $(OUT)/results.db
+RUNS := $(OUT)/runs
+DATA := $(OUT)/data
+FIG  := $(OUT)/figures
+PY   := python3
+
+.PHONY: report runs analyze data figures
+.DELETE_ON_ERROR:
+
+# ---- runs ---------------------------------------------------------------------------------------
+hash = $(shell printf '%s' '$(1)' | md5sum | cut -c1-10)
+TAPSIM_ARGS := --n $(N) --seed $(SEED) $(TAPSIM_OPTS)
+
+# $(call run_tapsim,GAMMA,TAPS,EXTRA ARGS): one tapsim run into the database; the stamp ($@) gets
+# the run id from tapsim's "run N: ..." line. Progress lines go to stderr, labelled by Gamma.
+define run_tapsim
+@mkdir -p $(RUNS)
+$(TAPSIM) --db $(DB) --gamma $(1) --taps $(2) $(TAPSIM_ARGS) $(3) \
+  --progress-every $(PROGRESS_EVERY) 2>&1 >$@.out | sed -u 's/^/  [Gamma $(1)] /'
+@sed 's/^/  [Gamma $(1)] /' $@.out
+@sed -n 's/^run \([0-9][0-9]*\)[: ].*/\1/p' $@.out | head -n 1 > $@.tmp && test -s $@.tmp
+@mv $@.tmp $@
+endef
+
+# The annealing chain: stage k = word k of ANNEAL (GAMMA:TAPS), from the deposit (k = 1) or
+# from the last snapshot of stage k - 1. A stage's name encodes every stage up to it.
+ANNEAL_K      := $(words $(ANNEAL))
+stage_gamma    = $(word 1,$(subst :, ,$(word $(1),$(ANNEAL))))
+stage_taps     = $(word 2,$(subst :, ,$(word $(1),$(ANNEAL))))
+stage_stamp    = $(RUNS)/anneal$(1)-g$(call stage_gamma,$(1))-t$(call stage_taps,$(1))-$(call hash,$(TAPSIM_ARGS) $(wordlist 1,$(1),$(ANNEAL))).run
+STAGES        := $(if $(ANNEAL),$(shell seq 1 $(ANNEAL_K)))
+ANNEAL_STAMPS := $(foreach k,$(STAGES),$(call stage_stamp,$(k)))
+ANNEAL_LAST   := $(lastword $(ANNEAL_STAMPS))
+
+define anneal_rule
+$(call stage_stamp,$(1)): $(if $(filter 1,$(1)),,$(call stage_stamp,$(shell expr $(1) - 1))) | $(TAPSIM)
+	$$(call run_tapsim,$(call stage_gamma,$(1)),$(call stage_taps,$(1)),$(if $(filter 1,$(1)),,--init-run $$$$(cat $$<)))
+endef
+$(foreach k,$(STAGES),$(eval $(call anneal_rule,$(k))))
+
+# Measurement runs: one per Gamma, each from the anneal's last packing (or a deposit if ANNEAL
+# is empty).
+MEASURE_TAG := t$(TAPS)-$(call hash,$(TAPSIM_ARGS) $(ANNEAL))
+TAP_STAMPS  := $(foreach g,$(GAMMAS),$(RUNS)/tap-g$(g)-$(MEASURE_TAG).run)
+$(RUNS)/tap-g%-$(MEASURE_TAG).run: $(ANNEAL_LAST) | $(TAPSIM)
+	$(call run_tapsim,$*,$(TAPS),$(if $(ANNEAL_LAST),--init-run $$(cat $<)))
+
+# One compressed run (periodic box, no gravity) with a snapshot at each of COMPRESS_PHIS.
+ifneq ($(HAVE_COMPRESS),)
+COMPRESS_STAMP := $(RUNS)/compress-n$(COMPRESS_N)-$(call hash,$(COMPRESS_PHIS) $(SEED) $(COMPRESS_OPTS)).run
+$(COMPRESS_STAMP): | $(COMPRESS)
+	@mkdir -p $(RUNS)
+	$(COMPRESS) --db $(DB) --n $(COMPRESS_N) --phi $(COMPRESS_PHIS) --mode relaxed --seed $(SEED) \
+	  $(COMPRESS_OPTS) --progress-every $(PROGRESS_EVERY) 2>&1 >$@.out | sed -u 's/^/  [compress] /'
+	@sed 's/^/  [compress] /' $@.out
+	@sed -n 's/^run \([0-9][0-9]*\)[: ].*/\1/p' $@.out | head -n 1 > $@.tmp && test -s $@.tmp
+	@mv $@.tmp $@
+else
+COMPRESS_STAMP :=
+$(info pipeline: no compress tool in this tree (apps/compress): the compressed panels of Figs. 5 and 6 are left empty)
+endif
+
+RUN_STAMPS := $(ANNEAL_STAMPS) $(TAP_STAMPS) $(COMPRESS_STAMP)
+runs: $(RUN_STAMPS)
+
+# ---- parameters that are in no file name ---------------------------------------------------------
+SWEEP_KEY := preset=$(PRESET) discard=$(DISCARD) fig2_gamma=$(FIG2_GAMMA) runs=$(notdir $(RUN_STAMPS))
+$(shell mkdir -p $(DATA); test "$$(cat $(DATA)/sweep.key 2>/dev/null)" = '$(SWEEP_KEY)' || printf '%s' '$(SWEEP_KEY)' > $(DATA)/sweep.key)
+KEY := $(DATA)/sweep.key
+
+# ---- analysis and data --------------------------------------------------------------------------
+$(OUT)/analysis.stamp: $(RUN_STAMPS) | $(NETAN)
+	$(NETAN) analyze --db $(DB) --jobs $(JOBS) -q
+	@touch $@
+analyze: $(OUT)/analysis.stamp
+
+# role,stage,run_id,gamma of every run of this sweep (the SQL selects through it).
+$(DATA)/runs.csv: $(RUN_STAMPS) $(KEY)
+	@echo "role,stage,run_id,gamma" > $@.tmp
+	@$(foreach k,$(STAGES),echo "anneal,$(k),$$(cat $(call stage_stamp,$(k))),$(call stage_gamma,$(k))" >> $@.tmp;)
+	@$(foreach g,$(GAMMAS),echo "tapped,0,$$(cat $(RUNS)/tap-g$(g)-$(MEASURE_TAG).run),$(g)" >> $@.tmp;)
+	@for f in $(COMPRESS_STAMP); do echo "compressed,0,$$(cat $$f),0" >> $@.tmp; done
+	@mv $@.tmp $@
+
+# Per state (run and Gamma; a compress snapshot is a state): mean and 95% CI from netan summary,
+# tapped states by increasing Gamma.
+$(DATA)/summary_all.csv: $(OUT)/analysis.stamp $(KEY)
+	$(NETAN) summary --db $(DB) --discard $(DISCARD) --csv > $@
+$(DATA)/tapped.csv $(DATA)/compressed.csv &: $(DATA)/summary_all.csv $(DATA)/runs.csv
+	$(PY) $(CURDIR)/select_states.py $(DATA)/runs.csv $< $(DATA)/tapped.csv $(DATA)/compressed.csv
+
+# The SQL of sql/ on the database (read-only), with the sweep's runs in temp table sel.
+SQLITE = sqlite3 -batch -readonly -csv -header \
+  -cmd "CREATE TEMP TABLE sel (role TEXT, stage INTEGER, run_id INTEGER, gamma REAL)" \
+  -cmd ".import --csv --skip 1 $(DATA)/runs.csv sel" \
+  -cmd "CREATE TEMP TABLE cfg AS SELECT $(DISCARD) AS discard, $(FIG2_GAMMA) AS fig2_gamma" \
+  -cmd ".read $(CURDIR)/sql/states.sql" $(DB)
+SQL_DATA := force_networks force_histograms polygon_forces phi_per_tap fig2_snapshot
+$(DATA)/%.csv: $(CURDIR)/sql/%.sql $(CURDIR)/sql/states.sql $(OUT)/analysis.stamp $(DATA)/runs.csv $(KEY)
+	$(SQLITE) < $< > $@
+
+DATA_FILES := $(DATA)/tapped.csv $(DATA)/compressed.csv $(foreach d,$(SQL_DATA),$(DATA)/$(d).csv)
+data: $(DATA_FILES)
+
+# ---- figures ------------------------------------------------------------------------------------
+PLOTS := fig1_phi fig3_network fig4_polygons fig5_force_networks fig6_force_distribution \
+         fig7_polygon_forces sigma_trace transient
+FIGURE_FILES := $(foreach p,$(PLOTS) fig2_contacts fig2_forces,$(FIG)/$(p).svg $(FIG)/$(p).png)
+
+$(FIG)/%.svg $(FIG)/%.png: $(CURDIR)/plots/%.gp $(CURDIR)/plots/style.gp
+	@mkdir -p $(FIG)
+	for fmt in svg png; do \
+	  gnuplot -e "data='$(DATA)'; out='$(FIG)/$*'; fmt='$$fmt'; discard=$(DISCARD)" $(CURDIR)/plots/style.gp $<; done
+$(foreach p,fig1_phi fig3_network fig4_polygons sigma_trace,$(FIG)/$(p).svg): $(DATA)/tapped.csv
+$(FIG)/fig5_force_networks.svg: $(DATA)/force_networks.csv
+$(FIG)/fig6_force_distribution.svg: $(DATA)/force_histograms.csv
+$(FIG)/fig7_polygon_forces.svg: $(DATA)/polygon_forces.csv
+$(FIG)/transient.svg: $(DATA)/phi_per_tap.csv $(KEY)
+
+# Fig. 2: the last snapshot of the tapped run nearest FIG2_GAMMA, its contact network and the
+# force network at the paper's f* = 0.4.
+$(FIG)/fig2_contacts.svg $(FIG)/fig2_contacts.png $(FIG)/fig2_forces.svg $(FIG)/fig2_forces.png &: \
+    $(DATA)/fig2_snapshot.csv | $(NETAN)
+	@mkdir -p $(FIG)
+	$(NETAN) render --db $(DB) --snapshot $$(sed -n 2p $<) -o $(FIG)/fig2_contacts.svg
+	$(NETAN) render --db $(DB) --snapshot $$(sed -n 2p $<) --fstar 0.4 -o $(FIG)/fig2_forces.svg
+	rsvg-convert -w 600 $(FIG)/fig2_contacts.svg -o $(FIG)/fig2_contacts.png
+	rsvg-convert -w 600 $(FIG)/fig2_forces.svg -o $(FIG)/fig2_forces.png
+
+figures: $(FIGURE_FILES)
+
+# ---- report -------------------------------------------------------------------------------------
+$(OUT)/report.html: $(CURDIR)/report.py $(FIGURE_FILES) $(DATA_FILES) $(DATA)/runs.csv $(KEY)
+	$(PY) $(CURDIR)/report.py --preset $(PRESET) --db $(DB) --data $(DATA) --figures $(FIG) \
+	  --discard $(DISCARD) -o $@
+report: $(OUT)/report.html
+	@echo "report: $(OUT)/report.html"

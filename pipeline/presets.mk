@@ -1,0 +1,48 @@
+# Sweep parameters of every preset, in one place. The Makefile uses <preset>_<NAME>; a NAME given
+# on the command line overrides it: make -C pipeline quick GAMMAS="2 4 8" TAPS=60 DISCARD=20
+#
+# Protocol (README "Pipeline"): an annealing chain of tapsim runs, ANNEAL = Gamma:taps stages
+# from the highest Gamma down, the first from a random deposit (seed SEED), each next one from
+# the last snapshot of the one before (tapsim --init-run). Every Gamma of GAMMAS is then one
+# measurement run of TAPS taps from the anneal's last packing; the first DISCARD taps of each are
+# the transient. One compress run (COMPRESS_N grains) stores the packings at COMPRESS_PHIS.
+# TAPSIM_OPTS / COMPRESS_OPTS are extra options for every tapsim / compress run.
+
+# quick: the README's first command (minutes on 2 cores).
+quick_GAMMAS        := 1 2 4 6 10 16
+quick_ANNEAL        := 16:6 10:6 6:6 4:20 2:6
+quick_TAPS          := 45
+quick_DISCARD       := 15
+quick_N             := 512
+quick_SEED          := 1
+quick_TAPSIM_OPTS   :=
+quick_COMPRESS_N    := 512
+quick_COMPRESS_PHIS := 0.82,0.85
+quick_COMPRESS_OPTS :=
+quick_FIG2_GAMMA    := 4
+
+# paper: the paper's protocol, 500 taps discarded + 500 kept per Gamma, dense near the minimum.
+paper_GAMMAS        := 0.5 1 1.5 2 2.5 3 3.5 4 4.5 5 5.5 6 7 8 10 13 16 20 25 30
+paper_ANNEAL        := 30:20 16:20 10:20 6:20 4:100 2:50
+paper_TAPS          := 1000
+paper_DISCARD       := 500
+paper_N             := 512
+paper_SEED          := 1
+paper_TAPSIM_OPTS   :=
+paper_COMPRESS_N    := 512
+paper_COMPRESS_PHIS := 0.82,0.85
+paper_COMPRESS_OPTS :=
+paper_FIG2_GAMMA    := 4
+
+# tiny: the CTest check of the whole chain (seconds): 48 grains in a 6.39 d wide box.
+tiny_GAMMAS         := 2 8
+tiny_ANNEAL         := 8:2 2:2
+tiny_TAPS           := 4
+tiny_DISCARD        := 1
+tiny_N              := 48
+tiny_SEED           := 1
+tiny_TAPSIM_OPTS    := --width 6.39
+tiny_COMPRESS_N     := 64
+tiny_COMPRESS_PHIS  := 0.82,0.85
+tiny_COMPRESS_OPTS  :=
+tiny_FIG2_GAMMA     := 2

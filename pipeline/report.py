@@ -1,0 +1,239 @@
+#!/usr/bin/env python3
+"""Writes a preset's self-contained report.html: the figures (inlined), a table per state and the
+paper's key test as numbers (states of equal phi on the two sides of the phi minimum compared
+descriptor by descriptor). Python 3 standard library only. Also prints phi per Gamma on stdout.
+
+Usage: report.py --preset P --db results.db --data DIR --figures DIR --discard K -o report.html
+"""
+import argparse
+import base64
+import csv
+import datetime
+import html
+import os
+import sqlite3
+
+# (column stem in netan summary's CSV, name in the report, sign): Sigma is stored negative under
+# compression, the report shows -Tr Sigma.
+DESCRIPTORS = [
+    ("mean_degree", "⟨k⟩", 1), ("mean_path", "⟨l⟩", 1), ("diameter", "D", 1),
+    ("n3", "triangles", 1), ("n4", "squares", 1), ("n5", "pentagons", 1),
+    ("n6", "hexagons", 1), ("n7", "heptagons", 1), ("n8plus", "8+ polygons", 1),
+    ("sigma_trace", "−Tr Σ", -1),
+]
+
+FIGURES = [
+    ("fig1_phi", "Fig. 1. Steady-state packing fraction φ (slab of height H/2 centred at the "
+     "centre of mass) against the tap intensity Γ. The paper finds a minimum near Γ ≈ 4."),
+    ("fig2_contacts", "Fig. 2 (left). A tapped packing (the last snapshot of the run nearest "
+     "FIG2_GAMMA): contact network, edge width ∝ F_n, polygons shaded by size."),
+    ("fig2_forces", "Fig. 2 (right). The same packing with the force network at f* = 0.4 "
+     "(contacts with F_n > 0.4 ⟨F_n⟩, red)."),
+    ("fig3_network", "Fig. 3. Mean shortest path ⟨l⟩, diameter D and mean degree ⟨k⟩ of the "
+     "contact network against Γ (a–c) and against φ (d–f); arrows point to increasing Γ."),
+    ("fig4_polygons", "Fig. 4. Polygons (3–7 sides) of the contact network per packing against "
+     "Γ (a–e) and φ (f–j). Two branches against φ mean that polygons tell apart states that φ "
+     "does not."),
+    ("fig5_force_networks", "Fig. 5. Force networks (contacts with F_n > f*⟨F_n⟩): ⟨l⟩, giant "
+     "component and polygons against f*, for the jammed compressed packing (left) and the "
+     "tapped states (right)."),
+    ("fig6_force_distribution", "Fig. 6. P(f_n), f_n = F_n/⟨F_n⟩: (a) compressed below and "
+     "above jamming, (b) tapped states in the force slab (legend in order of increasing Γ)."),
+    ("fig7_polygon_forces", "Fig. 7. Mean normal force on a polygon's contacts, relative to "
+     "⟨F_n⟩, against the polygon size (force slab for tapped states)."),
+    ("sigma_trace", "Beyond the paper: −Tr Σ of the force moment tensor in the force slab "
+     "against Γ and φ."),
+    ("transient", "The transient: φ after every tap of the annealing chain and of each "
+     "measurement run (dashed line: the end of the discarded transient)."),
+]
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def value(state, stem):
+    sign = next((s for c, _, s in DESCRIPTORS if c == stem), 1)
+    return sign * float(state[stem + "_mean"]), float(state[stem + "_ci"] or 0)
+
+
+def fmt(mean, ci, digits=4):
+    return f"{mean:.{digits}g} ± {ci:.2g}"
+
+
+def phi_minimum(states):
+    """Index of the state of lowest phi, if it is an interior point of the Gamma sweep."""
+    if len(states) < 3:
+        return None
+    m = min(range(len(states)), key=lambda i: float(states[i]["phi_mean"]))
+    return m if 0 < m < len(states) - 1 else None
+
+
+def partner(phi, high):
+    """The high-Gamma branch at this phi: interpolated between the first two neighbouring states
+    (by Gamma) that bracket it, else the state of closest phi. Returns (weights, how)."""
+    for a, b in zip(high, high[1:]):
+        pa, pb = float(a["phi_mean"]), float(b["phi_mean"])
+        if min(pa, pb) <= phi <= max(pa, pb) and pa != pb:
+            t = (phi - pa) / (pb - pa)
+            return [(a, 1 - t), (b, t)], f"interpolated Γ {a['gamma']}–{b['gamma']}"
+    best = min(high, key=lambda s: abs(float(s["phi_mean"]) - phi))
+    return [(best, 1.0)], f"closest, Γ = {best['gamma']}"
+
+
+def mix(weighted, stem):
+    """Weighted mean and CI (CIs mixed linearly, a conservative bound for interpolation)."""
+    mean = sum(w * value(s, stem)[0] for s, w in weighted)
+    ci = sum(w * value(s, stem)[1] for s, w in weighted)
+    return mean, ci
+
+
+def key_test(states, m):
+    """Rows of the equal-phi comparison: each low-Gamma state against the high-Gamma branch."""
+    low, high = states[:m], states[m + 1:]
+    rows = []
+    for s in low:
+        phi = float(s["phi_mean"])
+        weighted, how = partner(phi, high)
+        cells = []
+        for stem, name, _ in [("phi", "φ", 1)] + DESCRIPTORS:
+            a, ca = value(s, stem)
+            b, cb = mix(weighted, stem)
+            rel = (b - a) / abs(a) if a else float("nan")
+            cells.append((name, a, ca, b, cb, rel, abs(b - a) > ca + cb))
+        rows.append((s, how, cells))
+    return rows
+
+
+def run_times(db, run_ids):
+    """Wall time and tap rate of each finished run, from runs.created_at / finished_at."""
+    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    out = {}
+    for rid in run_ids:
+        row = con.execute(
+            "SELECT created_at, finished_at, (SELECT max(seq) FROM snapshots s WHERE s.run_id = "
+            "r.run_id) FROM runs r WHERE run_id = ?", (rid,)).fetchone()
+        if row and row[1]:
+            t0, t1 = (datetime.datetime.fromisoformat(t.replace("Z", "+00:00")) for t in row[:2])
+            out[rid] = ((t1 - t0).total_seconds(), row[2])
+    con.close()
+    return out
+
+
+def figure_html(figures, name, caption):
+    path = os.path.join(figures, name + ".svg")
+    if not os.path.exists(path):
+        return f"<p><em>{html.escape(name)}: missing</em></p>"
+    with open(path, "rb") as f:
+        data = base64.b64encode(f.read()).decode()
+    return (f'<figure id="{name}"><img alt="{name}" src="data:image/svg+xml;base64,{data}">'
+            f"<figcaption>{html.escape(caption)}</figcaption></figure>")
+
+
+def state_table(states, title, key):
+    head = "".join(f"<th>{html.escape(n)}</th>" for _, n, _ in DESCRIPTORS)
+    rows = []
+    for s in states:
+        cells = "".join(f"<td>{fmt(*value(s, c))}</td>" for c, _, _ in DESCRIPTORS)
+        rows.append(f"<tr><td>{html.escape(s[key] or '')}</td><td>{s['n']}</td>"
+                    f"<td>{fmt(*value(s, 'phi'), digits=5)}</td>{cells}</tr>")
+    return (f"<h2>{title}</h2><table><tr><th>{'Γ' if key == 'gamma' else 'seq'}</th><th>n</th>"
+            f"<th>φ</th>{head}</tr>{''.join(rows)}</table>")
+
+
+def key_test_html(states, m):
+    if m is None:
+        return ("<p><strong>No interior φ minimum in this sweep</strong> (the lowest φ is at an "
+                "end of the Γ range, or there are fewer than three states): there are no two "
+                "branches to compare.</p>")
+    rows = key_test(states, m)
+    names = [c[0] for c in rows[0][2]] if rows else []
+    head = "".join(f"<th>{html.escape(n)}</th>" for n in names)
+    body = []
+    for s, how, cells in rows:
+        tds = "".join(
+            f'<td class="{"sep" if sep else "ovl"}">{rel:+.1%}<br><small>{a:.4g}±{ca:.2g} vs '
+            f'{b:.4g}±{cb:.2g}</small></td>' for _, a, ca, b, cb, rel, sep in cells)
+        body.append(f"<tr><td>Γ = {s['gamma']}<br><small>{html.escape(how)}</small></td>{tds}</tr>")
+    mins = states[m]
+    return (f"<p>φ has its minimum at <strong>Γ = {mins['gamma']}</strong> (φ = "
+            f"{fmt(*value(mins, 'phi'), digits=5)}). Each state of the low-Γ branch is compared "
+            "with the high-Γ branch at the same φ (interpolated linearly between the two "
+            "neighbouring high-Γ states that bracket its φ, else the closest one). A cell is the "
+            "relative difference (high − low)/|low|; <span class=\"sep\">green</span>: the two "
+            "95% CIs do not overlap (the descriptor separates the branches), "
+            "<span class=\"ovl\">grey</span>: they overlap. The φ column checks the pairing: "
+            "it should overlap.</p>"
+            f"<table><tr><th>low-Γ state</th>{head}</tr>{''.join(body)}</table>")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    for name in ("--preset", "--db", "--data", "--figures", "-o"):
+        p.add_argument(name, required=True)
+    p.add_argument("--discard", type=int, required=True)
+    args = p.parse_args()
+
+    tapped = read_csv(os.path.join(args.data, "tapped.csv"))
+    compressed = read_csv(os.path.join(args.data, "compressed.csv"))
+    runs = read_csv(os.path.join(args.data, "runs.csv"))
+    m = phi_minimum(tapped)
+    times = run_times(args.db, [int(r["run_id"]) for r in runs if r["run_id"]])
+
+    print(f"{args.preset}: phi per Gamma (taps after the first {args.discard}; mean ± 95% CI)")
+    for s in tapped:
+        mark = "  <- minimum" if m is not None and s is tapped[m] else ""
+        print(f"  Gamma {float(s['gamma']):6g}  n {int(s['n']):4d}  phi "
+              f"{fmt(*value(s, 'phi'), digits=5)}{mark}")
+    if m is None:
+        print("  no interior minimum of phi in this sweep")
+
+    run_rows = "".join(
+        f"<tr><td>{r['role']}</td><td>{r['stage'] if r['role'] == 'anneal' else ''}</td>"
+        f"<td>{r['run_id']}</td><td>{r['gamma'] if r['role'] != 'compressed' else ''}</td>"
+        + (f"<td>{times[int(r['run_id'])][1]}</td><td>{times[int(r['run_id'])][0]:.0f}</td>"
+           if int(r["run_id"]) in times else "<td></td><td></td>") + "</tr>"
+        for r in runs if r["run_id"])
+    tapped_work = [times[int(r["run_id"])] for r in runs
+                   if r["role"] in ("anneal", "tapped") and int(r["run_id"]) in times]
+    rate = (sum(t for _, t in tapped_work) / sum(s for s, _ in tapped_work)
+            if tapped_work and sum(s for s, _ in tapped_work) > 0 else None)
+
+    style = ("body{font-family:sans-serif;max-width:1400px;margin:auto;padding:1em}"
+             "table{border-collapse:collapse;font-size:85%;margin:1em 0}"
+             "td,th{border:1px solid #ccc;padding:3px 6px;text-align:right}"
+             "figure{margin:2em 0}img{max-width:100%}figcaption{font-size:90%;color:#333}"
+             ".sep{background:#c8f0c8}.ovl{background:#eee}")
+    parts = [
+        f"<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>granular-networks: "
+        f"{args.preset}</title><style>{style}</style></head><body>",
+        f"<h1>Tapped granular packings as complex networks: preset “{args.preset}”</h1>",
+        f"<p>Generated {datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M} UTC from "
+        f"<code>{html.escape(os.path.abspath(args.db))}</code>. Steady state: the taps after the "
+        f"first {args.discard} of each measurement run; mean ± 95% confidence interval "
+        "(1.96 s/√n over the snapshots, which are correlated from tap to tap: the true "
+        "uncertainty is larger).</p>",
+        "<h2>Key test: equal φ on the two sides of the minimum</h2>", key_test_html(tapped, m),
+        state_table(tapped, "Tapped states", "gamma"),
+    ]
+    if compressed:
+        parts.append(state_table(compressed, "Compressed states", "state_seq"))
+    else:
+        parts.append("<p>No compressed run in this sweep (compress is not built in this tree).</p>")
+    parts.append("<h2>Figures</h2>")
+    parts += [figure_html(args.figures, n, c) for n, c in FIGURES]
+    parts.append("<h2>Runs</h2><p>The annealing chain (each stage from the last packing of the "
+                 "one before), the measurement runs (each from the anneal's last packing) and "
+                 "the compressed run. Wall time from the database (a resumed run counts from its "
+                 "first start).</p><table><tr><th>role</th><th>stage</th><th>run</th><th>Γ</th>"
+                 f"<th>taps</th><th>wall s</th></tr>{run_rows}</table>")
+    if rate:
+        parts.append(f"<p>Measured tapsim rate: {rate:.2f} taps per second per process.</p>")
+    parts.append("</body></html>")
+    with open(args.o, "w") as f:
+        f.write("\n".join(parts))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,26 @@
+-- Read before every figure query (pipeline/preset.mk): the sweep's states as temp views.
+-- Inputs: temp table sel (role 'anneal' | 'tapped' | 'compressed', stage, run_id, gamma) from
+-- data/runs.csv, and temp table cfg (discard, fig2_gamma). The database is opened read-only.
+
+-- The analysed snapshots of the steady states: tapped runs after the first `discard` taps,
+-- every snapshot of a compressed run (each is its own state, state_seq = its seq). Metrics of
+-- the most recent analysis, as netan summary uses by default.
+CREATE TEMP VIEW steady AS
+  SELECT m.snapshot_id, m.analysis_id, sel.role, s.run_id, s.seq, s.gamma, s.phi,
+         CASE WHEN sel.role = 'compressed' THEN s.seq ELSE -1 END AS state_seq
+  FROM network_metrics m
+  JOIN snapshots s USING (snapshot_id)
+  JOIN sel ON sel.run_id = s.run_id
+  WHERE m.analysis_id = (SELECT max(analysis_id) FROM analyses)
+    AND ((sel.role = 'tapped' AND s.seq > (SELECT discard FROM cfg))
+         OR (sel.role = 'compressed' AND s.seq > 0));
+
+-- One row per state: k numbers the states of a role by increasing Gamma (compressed: by seq,
+-- i.e. increasing phi); label is what the figure legends show.
+CREATE TEMP VIEW states AS
+  SELECT role, run_id, state_seq, gamma, phi, n,
+         row_number() OVER (PARTITION BY role ORDER BY gamma, state_seq) - 1 AS k,
+         CASE role WHEN 'tapped' THEN printf('Γ = %g (φ = %.4f)', gamma, phi)
+                   ELSE printf('compressed (φ = %.3f)', phi) END AS label
+  FROM (SELECT role, run_id, state_seq, max(gamma) AS gamma, avg(phi) AS phi, count(*) AS n
+        FROM steady GROUP BY role, run_id, state_seq);
