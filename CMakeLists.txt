@@ -55,3 +55,5 @@ if(GN_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+add_subdirectory(pipeline)

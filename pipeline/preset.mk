@@ -73,7 +73,8 @@ $(foreach k,$(STAGES),$(eval $(call anneal_rule,$(k))))
 # Measurement runs: one per Gamma, each from the anneal's last packing (or a deposit if ANNEAL
 # is empty).
 MEASURE_TAG := t$(TAPS)-$(call hash,$(TAPSIM_ARGS) $(ANNEAL))
-TAP_STAMPS  := $(foreach g,$(GAMMAS),$(RUNS)/tap-g$(g)-$(MEASURE_TAG).run)
+# Highest Gamma first: those taps are the slowest, so make -j starts them first.
+TAP_STAMPS  := $(foreach g,$(shell printf '%s\n' $(GAMMAS) | sort -g -r),$(RUNS)/tap-g$(g)-$(MEASURE_TAG).run)
 $(RUNS)/tap-g%-$(MEASURE_TAG).run: $(ANNEAL_LAST) | $(TAPSIM)
 	$(call run_tapsim,$*,$(TAPS),$(if $(ANNEAL_LAST),--init-run $$(cat $<)))
 
@@ -167,3 +168,7 @@ $(OUT)/report.html: $(CURDIR)/report.py $(FIGURE_FILES) $(DATA_FILES) $(DATA)/ru
 	  --discard $(DISCARD) -o $@
 report: $(OUT)/report.html
 	@echo "report: $(OUT)/report.html"
+
+# make -s PRESET=quick print-GAMMAS: a parameter as the rules see it (tests, scripts).
+print-%:
+	@echo '$($*)'

@@ -18,9 +18,7 @@ do for [row=1:2] {
     kc = nc - 1
     plot f using 'x':(ofq('compressed', kc, q, 'mean')):(ofq('compressed', kc, q, 'ci')) with yerrorlines lt 1 title label(f, 'compressed', kc)
   } else {
-    set label 1 'no compressed packing in this sweep' at graph 0.5, 0.5 center
-    plot 0 lc rgb 'white' notitle
-    unset label 1
+    @EMPTY
   }
   set title sprintf('(%c) tapped', row == 1 ? 98 : 100)
   plot for [k=0:nt-1] f using 'x':(ofq('tapped', k, q, 'mean')):(ofq('tapped', k, q, 'ci')) with yerrorlines lt k+1 title label(f, 'tapped', k)
@@ -30,9 +28,8 @@ set title '(e) compressed: polygons'
 if (nc > 0) {
   plot for [s=3:7] f using 'x':(ofq('compressed', nc - 1, sprintf('n%d', s), 'mean')):(ofq('compressed', nc - 1, sprintf('n%d', s), 'ci')) with yerrorlines lt s-2 title sprintf('%d sides', s)
 } else {
-  set label 1 'no compressed packing in this sweep' at graph 0.5, 0.5 center
-  unset logscale y; plot 0 lc rgb 'white' notitle; set logscale y
-  unset label 1
+  @EMPTY
+  set logscale y
 }
 set title '(f) tapped: polygons, '.label(f, 'tapped', kt)
 plot for [s=3:7] f using 'x':(ofq('tapped', kt, sprintf('n%d', s), 'mean')):(ofq('tapped', kt, sprintf('n%d', s), 'ci')) with yerrorlines lt s-2 title sprintf('%d sides', s)

@@ -10,9 +10,8 @@ set title '(a) compressed'
 if (nc > 0) {
   plot for [k=0:nc-1] f using 'x':(of('compressed', k, 'mean')):(of('compressed', k, 'ci')) with yerrorlines lt k+1 title label(f, 'compressed', k)
 } else {
-  set label 1 'no compressed packing in this sweep' at graph 0.5, 0.5 center
-  plot 1 lc rgb 'white' notitle
-  unset label 1
+  @EMPTY
+  set logscale y; set yrange [1e-3:*]
 }
 set title '(b) tapped (force slab)'
 plot for [k=0:nt-1] f using 'x':(of('tapped', k, 'mean')):(of('tapped', k, 'ci')) with yerrorlines lt k+1 title label(f, 'tapped', k)

@@ -1,0 +1,22 @@
+# The pipeline's presets as build targets (cmake --build build --target pipeline-quick runs
+# `make -C pipeline PRESET=quick report` with this build's tools) and its end-to-end CTest check.
+set(GN_PIPELINE_TOOLS tapsim netan)
+if(TARGET compress)
+  list(APPEND GN_PIPELINE_TOOLS compress)
+endif()
+foreach(preset quick paper tiny)
+  add_custom_target(pipeline-${preset}
+    COMMAND make --no-print-directory -C ${CMAKE_CURRENT_SOURCE_DIR} -j 2 PRESET=${preset}
+            BUILD=${PROJECT_BINARY_DIR} report
+    USES_TERMINAL VERBATIM)
+  add_dependencies(pipeline-${preset} ${GN_PIPELINE_TOOLS})
+endforeach()
+
+if(GN_BUILD_TESTS)
+  # The tiny preset through the whole chain (seconds), in this build's directory; it runs in
+  # the sanitizer build too (tools under ASan/UBSan; gnuplot, sqlite3 and python3 as installed).
+  add_test(NAME pipeline_tiny
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test-tiny.sh ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/tiny-results)
+  set_tests_properties(pipeline_tiny PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# CTest pipeline_tiny: runs the tiny preset (a few taps, two Gamma, 48 grains; one small
+# compressed run when compress is built) through tapsim, compress, netan, SQL, gnuplot and the
+# report, then checks that every figure and the report exist and are not empty, that the summary
+# has one row per state, and that running make again does nothing.
+# Usage: test-tiny.sh BUILD_DIR RESULTS_DIR
+set -euo pipefail
+build=$1
+results=$2
+here=$(cd "$(dirname "$0")" && pwd)
+out=$results/tiny
+fail() { echo "pipeline_tiny: FAIL: $*" >&2; exit 1; }
+
+rm -rf "$results"
+mk=(make --no-print-directory -C "$here" PRESET=tiny BUILD="$build" RESULTS="$results")
+"${mk[@]}" -j 2 report > "$results.log" 2>&1 || { cat "$results.log"; fail "make report failed"; }
+
+for stem in fig1_phi fig2_contacts fig2_forces fig3_network fig4_polygons fig5_force_networks \
+            fig6_force_distribution fig7_polygon_forces sigma_trace transient; do
+  for ext in svg png; do
+    [ -s "$out/figures/$stem.$ext" ] || fail "missing or empty figure $stem.$ext"
+  done
+done
+[ -s "$out/report.html" ] || fail "missing or empty report.html"
+grep -q 'data:image/svg+xml;base64,' "$out/report.html" || fail "report.html inlines no figure"
+
+# One summary row per state: the two tapped Gamma, and one per requested phi of compress.
+gammas=$(make -s --no-print-directory -C "$here" PRESET=tiny print-GAMMAS 2>/dev/null | tail -n 1)
+tapped_rows=$(($(wc -l < "$out/data/tapped.csv") - 1))
+[ "$tapped_rows" -eq "$(wc -w <<< "$gammas")" ] || fail "tapped.csv has $tapped_rows rows for Gamma = $gammas"
+if [ -x "$build/apps/compress/compress" ]; then
+  [ "$(($(wc -l < "$out/data/compressed.csv") - 1))" -eq 2 ] || fail "compressed.csv: want 2 states"
+fi
+
+# Nothing to do the second time: make -q says up to date, and a real run changes no file.
+"${mk[@]}" -q "$out/report.html" || fail "make -q: the report is not up to date after a full run"
+before=$(find "$out" -type f -newer "$out/report.html" | wc -l)
+"${mk[@]}" "$out/report.html" > "$results.rerun.log" 2>&1
+grep -q "is up to date" "$results.rerun.log" || { cat "$results.rerun.log"; fail "make did work the second time"; }
+[ "$(find "$out" -type f -newer "$out/report.html" | wc -l)" -eq "$before" ] || fail "a re-run wrote files"
+echo "pipeline_tiny: ok ($(wc -l < "$out/data/tapped.csv") lines in tapped.csv)"
