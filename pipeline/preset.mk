@@ -80,7 +80,8 @@ $(RUNS)/tap-g%-$(MEASURE_TAG).run: $(ANNEAL_LAST) | $(TAPSIM)
 
 # One compressed run (periodic box, no gravity) with a snapshot at each of COMPRESS_PHIS.
 ifneq ($(HAVE_COMPRESS),)
-COMPRESS_STAMP := $(RUNS)/compress-n$(COMPRESS_N)-$(call hash,$(COMPRESS_PHIS) $(SEED) $(COMPRESS_OPTS)).run
+comma := ,
+COMPRESS_STAMP := $(RUNS)/compress-n$(COMPRESS_N)-$(call hash,$(subst $(comma),_,$(COMPRESS_PHIS)) $(SEED) $(COMPRESS_OPTS)).run
 $(COMPRESS_STAMP): | $(COMPRESS)
 	@mkdir -p $(RUNS)
 	$(COMPRESS) --db $(DB) --n $(COMPRESS_N) --phi $(COMPRESS_PHIS) --mode relaxed --seed $(SEED) \

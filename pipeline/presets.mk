@@ -9,10 +9,10 @@
 # TAPSIM_OPTS / COMPRESS_OPTS are extra options for every tapsim / compress run.
 
 # quick: the README's first command (minutes on 2 cores).
-quick_GAMMAS        := 1 2 4 6 10 16
+quick_GAMMAS        := 1 2 4 6 10 16 24
 quick_ANNEAL        := 16:6 10:6 6:6 4:20 2:6
-quick_TAPS          := 45
-quick_DISCARD       := 15
+quick_TAPS          := 60
+quick_DISCARD       := 20
 quick_N             := 512
 quick_SEED          := 1
 quick_TAPSIM_OPTS   :=

@@ -106,6 +106,36 @@ def key_test(states, m):
     return rows
 
 
+def ci95(xs):
+    n = len(xs)
+    if n < 2:
+        return sum(xs) / max(n, 1), 0.0
+    m = sum(xs) / n
+    return m, 1.96 * (sum((x - m) ** 2 for x in xs) / (n - 1) / n) ** 0.5
+
+
+def stationarity(db, states, discard):
+    """Per tapped state, whether its kept taps look like a steady state: 'frozen' when phi
+    moves by less than 0.001 over them (a few times less than the tap-to-tap spread of packings
+    that rearrange: the taps are too weak, the state is its start packing, not a steady state), 'drifting' when the means of the first and second half differ by more
+    than the sum of their 95% CIs, else 'steady'. Returns {run_id: (status, drift, range)}."""
+    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    out = {}
+    for s in states:
+        phis = [r[0] for r in con.execute(
+            "SELECT phi FROM snapshots WHERE run_id = ? AND seq > ? ORDER BY seq",
+            (int(s["run_id"]), discard))]
+        if len(phis) < 4:
+            continue
+        (m1, c1), (m2, c2) = ci95(phis[:len(phis) // 2]), ci95(phis[len(phis) // 2:])
+        spread = max(phis) - min(phis)
+        status = ("frozen" if spread < 1e-3 else
+                  "drifting" if abs(m2 - m1) > c1 + c2 else "steady")
+        out[s["run_id"]] = (status, m2 - m1, spread)
+    con.close()
+    return out
+
+
 def run_times(db, run_ids):
     """Wall time and tap rate of each finished run, from runs.created_at / finished_at."""
     con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
@@ -131,11 +161,16 @@ def figure_html(figures, name, caption):
             f"<figcaption>{html.escape(caption)}</figcaption></figure>")
 
 
-def state_table(states, title, key):
+def state_table(states, title, key, stat=None):
     head = "".join(f"<th>{html.escape(n)}</th>" for _, n, _ in DESCRIPTORS)
+    if stat is not None:
+        head += "<th>φ: 2nd − 1st half</th><th>φ range</th><th>kept taps</th>"
     rows = []
     for s in states:
         cells = "".join(f"<td>{fmt(*value(s, c))}</td>" for c, _, _ in DESCRIPTORS)
+        if stat is not None:
+            status, drift, spread = stat.get(s["run_id"], ("", 0.0, 0.0))
+            cells += f"<td>{drift:+.2g}</td><td>{spread:.2g}</td><td>{status}</td>"
         rows.append(f"<tr><td>{html.escape(s[key] or '')}</td><td>{s['n']}</td>"
                     f"<td>{fmt(*value(s, 'phi'), digits=5)}</td>{cells}</tr>")
     return (f"<h2>{title}</h2><table><tr><th>{'Γ' if key == 'gamma' else 'seq'}</th><th>n</th>"
@@ -168,6 +203,21 @@ def key_test_html(states, m):
             f"<table><tr><th>low-Γ state</th>{head}</tr>{''.join(body)}</table>")
 
 
+def stationarity_note(states, stat):
+    bad = [(s["gamma"], stat[s["run_id"]][0]) for s in states
+           if stat.get(s["run_id"], ("steady",))[0] != "steady"]
+    if not bad:
+        return "<p>Every tapped state passes the stationarity check (table below).</p>"
+    listed = ", ".join(f"Γ = {g} ({st})" for g, st in bad)
+    return ("<p class=\"warn\"><strong>Not steady:</strong> " + html.escape(listed) + ". "
+            "<em>frozen</em>: φ moved by less than 0.001 over the kept taps, the taps are too "
+            "weak to rearrange the packing, so its φ is that of its start packing (the anneal's "
+            "end), not of a steady state of that Γ (contacts may still open and close: compare "
+            "the polygon counts); <em>drifting</em>: the first and second half "
+            "of the kept taps differ by more than their 95% CIs. Conclusions from these states "
+            "(the minimum, the pairs) are about the protocol, not the steady states.</p>")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     for name in ("--preset", "--db", "--data", "--figures", "-o"):
@@ -179,13 +229,15 @@ def main():
     compressed = read_csv(os.path.join(args.data, "compressed.csv"))
     runs = read_csv(os.path.join(args.data, "runs.csv"))
     m = phi_minimum(tapped)
+    stat = stationarity(args.db, tapped, args.discard)
     times = run_times(args.db, [int(r["run_id"]) for r in runs if r["run_id"]])
 
     print(f"{args.preset}: phi per Gamma (taps after the first {args.discard}; mean ± 95% CI)")
     for s in tapped:
         mark = "  <- minimum" if m is not None and s is tapped[m] else ""
+        status = stat.get(s["run_id"], ("",))[0]
         print(f"  Gamma {float(s['gamma']):6g}  n {int(s['n']):4d}  phi "
-              f"{fmt(*value(s, 'phi'), digits=5)}{mark}")
+              f"{fmt(*value(s, 'phi'), digits=5)}  {status}{mark}")
     if m is None:
         print("  no interior minimum of phi in this sweep")
 
@@ -204,7 +256,7 @@ def main():
              "table{border-collapse:collapse;font-size:85%;margin:1em 0}"
              "td,th{border:1px solid #ccc;padding:3px 6px;text-align:right}"
              "figure{margin:2em 0}img{max-width:100%}figcaption{font-size:90%;color:#333}"
-             ".sep{background:#c8f0c8}.ovl{background:#eee}")
+             ".sep{background:#c8f0c8}.ovl{background:#eee}.warn{background:#fff3cd;padding:.5em}")
     parts = [
         f"<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>granular-networks: "
         f"{args.preset}</title><style>{style}</style></head><body>",
@@ -215,7 +267,8 @@ def main():
         "(1.96 s/√n over the snapshots, which are correlated from tap to tap: the true "
         "uncertainty is larger).</p>",
         "<h2>Key test: equal φ on the two sides of the minimum</h2>", key_test_html(tapped, m),
-        state_table(tapped, "Tapped states", "gamma"),
+        stationarity_note(tapped, stat),
+        state_table(tapped, "Tapped states", "gamma", stat),
     ]
     if compressed:
         parts.append(state_table(compressed, "Compressed states", "state_seq"))

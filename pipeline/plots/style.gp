@@ -26,8 +26,8 @@ set style increment user
 do for [i=1:8] { set linetype i pt (i % 7) + 4 }
 
 # A panel of quantity q (a netan summary column stem) against Gamma, with 95% CI bars.
-VSGAMMA = "unset key; set logscale x; set xlabel 'Γ (tap intensity)'; plot tapped using 'gamma':(mean(q)):(ci(q)) with yerrorlines lt 1 pt 7 notitle"
+VSGAMMA = "unset key; set logscale x; stats tapped using 'gamma' nooutput; set xrange [STATS_min / 1.3 : STATS_max * 1.3]; set xlabel 'Γ (tap intensity)'; plot tapped using 'gamma':(mean(q)):(ci(q)) with yerrorlines lt 1 pt 7 notitle"
 # The same quantity against phi, with arrows in the direction of increasing Gamma and labels.
-VSPHI = "unset key; unset logscale x; set xlabel 'φ'; x1 = NaN; y1 = NaN; plot tapped using (mean('phi')):(mean(q)):(ci('phi')):(ci(q)) with xyerrorbars lt 1 pt 7 notitle, '' using (x0 = x1, x1 = mean('phi'), x0):(y0 = y1, y1 = mean(q), y0):(x1 - x0):(y1 - y0) with vectors head filled size screen 0.01,20 lc rgb '#999999' notitle, '' using (mean('phi')):(mean(q)):(sprintf('Γ=%g', column('gamma'))) with labels offset char 0.9,0.6 font ',8' tc rgb '#555555' notitle"
+VSPHI = "unset key; unset logscale x; set xrange [*:*]; set xlabel 'φ'; x1 = NaN; y1 = NaN; plot tapped using (mean('phi')):(mean(q)):(ci('phi')):(ci(q)) with xyerrorbars lt 1 pt 7 notitle, '' using (x0 = x1, x1 = mean('phi'), x0):(y0 = y1, y1 = mean(q), y0):(x1 - x0):(y1 - y0) with vectors head filled size screen 0.01,20 lc rgb '#999999' notitle, '' using (mean('phi')):(mean(q)):(sprintf('Γ=%g', column('gamma'))) with labels offset char 0.9,0.6 font ',8' tc rgb '#555555' notitle"
 # An empty panel saying so (no compressed run in the sweep); leaves y linear and autoscaled.
 EMPTY = "set label 1 'no compressed packing in this sweep' at graph 0.5, 0.5 center; unset key; unset logscale y; set yrange [0:1]; plot 2 notitle; unset label 1; set key; set yrange [*:*]"
