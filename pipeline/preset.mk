@@ -91,7 +91,6 @@ $(COMPRESS_STAMP): | $(COMPRESS)
 	@mv $@.tmp $@
 else
 COMPRESS_STAMP :=
-$(info pipeline: no compress tool in this tree (apps/compress): the compressed panels of Figs. 5 and 6 are left empty)
 endif
 
 RUN_STAMPS := $(ANNEAL_STAMPS) $(TAP_STAMPS) $(COMPRESS_STAMP)
@@ -114,6 +113,8 @@ $(DATA)/runs.csv: $(RUN_STAMPS) $(KEY)
 	@$(foreach k,$(STAGES),echo "anneal,$(k),$$(cat $(call stage_stamp,$(k))),$(call stage_gamma,$(k))" >> $@.tmp;)
 	@$(foreach g,$(GAMMAS),echo "tapped,0,$$(cat $(RUNS)/tap-g$(g)-$(MEASURE_TAG).run),$(g)" >> $@.tmp;)
 	@for f in $(COMPRESS_STAMP); do echo "compressed,0,$$(cat $$f),0" >> $@.tmp; done
+	$(if $(COMPRESS_STAMP),,@echo "pipeline: no compress tool in this tree (apps/compress):" \
+	  "no compressed run; the compressed panels of Figs. 5 and 6 say so")
 	@mv $@.tmp $@
 
 # Per state (run and Gamma; a compress snapshot is a state): mean and 95% CI from netan summary,

@@ -8,7 +8,7 @@ set xlabel 'taps since the annealing chain started'; set ylabel 'φ'
 set title '(a) annealing chain (each stage from the end of the one before)'
 gam(k) = system(sprintf("awk -F, '$1 == \"anneal\" && $2 == %d { print $4; exit }' %s", k, f))
 plot for [k=0:na-1] f using 'x':(of('anneal', k, 'phi')) with linespoints lt k+1 pt 7 ps 0.5 title 'Γ = '.gam(k)
-set title sprintf('(b) measurement runs from the anneal'' s end; averaged after tap %d', discard)
+set title sprintf("(b) measurement runs from the anneal's end; averaged after tap %d", discard)
 set xlabel 'tap'
 set arrow 1 from discard, graph 0 to discard, graph 1 nohead dt 2 lc rgb '#444444'
 tg(k) = system(sprintf("awk -F, '$1 == \"tapped\" && $2 == %d { print $4; exit }' %s", k, f))
