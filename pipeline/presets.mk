@@ -23,7 +23,7 @@ quick_FIG2_GAMMA    := 4
 
 # paper: the paper's protocol, 500 taps discarded + 500 kept per Gamma, dense near the minimum.
 paper_GAMMAS        := 0.5 1 1.5 2 2.5 3 3.5 4 4.5 5 5.5 6 7 8 10 13 16 20 25 30
-paper_ANNEAL        := 30:20 16:20 10:20 6:20 4:100 2:50
+paper_ANNEAL        := 30:20 16:20 10:20 6:20 4:20 2:20
 paper_TAPS          := 1000
 paper_DISCARD       := 500
 paper_N             := 512
