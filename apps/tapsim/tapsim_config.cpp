@@ -3,23 +3,12 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <string_view>
-#include <type_traits>
 
+#include "gn/app/run_params.hpp"
 #include "gn/core/error.hpp"
 
 namespace gn::tapsim {
-namespace {
-
-bool is_optional(std::string_view name) {
-  return std::find(std::begin(kOptionalParams), std::end(kOptionalParams), name) !=
-         std::end(kOptionalParams);
-}
-
-}  // namespace
 
 void Config::validate() const {
   if (db.empty()) usage_error("--db must name a file");
@@ -52,31 +41,18 @@ void Config::validate() const {
 }
 
 store::Params to_params(Config c) {
-  store::Params out;
-  visit_run_params(c, [&](const char* name, const auto& value, const char*) {
-    out[name] = fmt::format("{}", value);  // shortest round-trip form for doubles
-  });
-  const Config defaults;
-  if (c.init_run == defaults.init_run) out.erase("init-run");
+  store::Params out =
+      app::collect_params(c, [](Config& cfg, auto&& v) { visit_run_params(cfg, v); });
+  // Stored only when set, so that runs from a deposit keep the parameters (and so resume) of
+  // the versions before --init-run.
+  if (c.init_run == Config{}.init_run) out.erase("init-run");
   return out;
 }
 
 void from_params(Config& c, const store::Params& params) {
-  c.init_run = Config{}.init_run;  // an optional parameter absent from params has its default
-  visit_run_params(c, [&](const char* name, auto& value, const char*) {
-    const auto it = params.find(name);
-    if (it == params.end()) {
-      if (!is_optional(name)) runtime_error("stored run has no parameter '{}'", name);
-      return;
-    }
-    const std::string& text = it->second;
-    using T = std::remove_reference_t<decltype(value)>;
-    T parsed{};
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), parsed);
-    if (ec != std::errc() || end != text.data() + text.size())
-      runtime_error("stored parameter {} = '{}' is not a valid value", name, text);
-    value = parsed;
-  });
+  store::Params complete = params;  // a run without init-run started from a deposit
+  complete.emplace("init-run", app::param_text(Config{}.init_run));
+  app::restore_params(c, complete, [](Config& cfg, auto&& v) { visit_run_params(cfg, v); });
 }
 
 }  // namespace gn::tapsim

@@ -65,10 +65,6 @@ void visit_run_params(Config& c, Visitor&& v) {
     "random deposit; 0: deposit");
 }
 
-/// Run parameters stored only when they differ from their default, so that the runs of
-/// earlier versions (which did not have them) keep their parameters and still resume.
-inline constexpr const char* kOptionalParams[] = {"init-run"};
-
 /// The run parameters as stored in run_params.
 store::Params to_params(Config c);
 /// Overwrites the run parameters of `c` from run_params (for --resume).
