@@ -25,6 +25,7 @@ SEED          := $($(PRESET)_SEED)
 TAPSIM_OPTS   := $($(PRESET)_TAPSIM_OPTS)
 COMPRESS_N    := $($(PRESET)_COMPRESS_N)
 COMPRESS_PHIS := $($(PRESET)_COMPRESS_PHIS)
+COMPRESS_MODE := $($(PRESET)_COMPRESS_MODE)
 COMPRESS_OPTS := $($(PRESET)_COMPRESS_OPTS)
 FIG2_GAMMA    := $($(PRESET)_FIG2_GAMMA)
 PROGRESS_EVERY ?= 30
@@ -81,10 +82,10 @@ $(RUNS)/tap-g%-$(MEASURE_TAG).run: $(ANNEAL_LAST) | $(TAPSIM)
 # One compressed run (periodic box, no gravity) with a snapshot at each of COMPRESS_PHIS.
 ifneq ($(HAVE_COMPRESS),)
 comma := ,
-COMPRESS_STAMP := $(RUNS)/compress-n$(COMPRESS_N)-$(call hash,$(subst $(comma),_,$(COMPRESS_PHIS)) $(SEED) $(COMPRESS_OPTS)).run
+COMPRESS_STAMP := $(RUNS)/compress-n$(COMPRESS_N)-$(call hash,$(subst $(comma),_,$(COMPRESS_PHIS)) $(COMPRESS_MODE) $(SEED) $(COMPRESS_OPTS)).run
 $(COMPRESS_STAMP): | $(COMPRESS)
 	@mkdir -p $(RUNS)
-	$(COMPRESS) --db $(DB) --n $(COMPRESS_N) --phi $(COMPRESS_PHIS) --mode relaxed --seed $(SEED) \
+	$(COMPRESS) --db $(DB) --n $(COMPRESS_N) --phi $(COMPRESS_PHIS) --mode $(COMPRESS_MODE) --seed $(SEED) \
 	  $(COMPRESS_OPTS) --progress-every $(PROGRESS_EVERY) 2>&1 >$@.out | sed -u 's/^/  [compress] /'
 	@sed 's/^/  [compress] /' $@.out
 	@sed -n 's/^run \([0-9][0-9]*\)[: ].*/\1/p' $@.out | head -n 1 > $@.tmp && test -s $@.tmp

@@ -6,7 +6,11 @@
 # the last snapshot of the one before (tapsim --init-run). Every Gamma of GAMMAS is then one
 # measurement run of TAPS taps from the anneal's last packing; the first DISCARD taps of each are
 # the transient. One compress run (COMPRESS_N grains) stores the packings at COMPRESS_PHIS.
-# TAPSIM_OPTS / COMPRESS_OPTS are extra options for every tapsim / compress run.
+# TAPSIM_OPTS / COMPRESS_OPTS are extra options for every tapsim / compress run. The compressed
+# reference is frictionless (--mu 0): its jamming point is then phi_J = 0.840 (N = 512, seed 1),
+# between the paper's 0.82 (unjammed) and 0.85 (jammed); with mu = 0.5 it jams at 0.800, below
+# both. COMPRESS_MODE continuous takes the snapshots on the fly during the slow compression, so
+# the unjammed one has the transient forces whose P(f_n) the paper shows (relaxed, it has none).
 
 # quick: the README's first command (minutes on 2 cores).
 quick_GAMMAS        := 1 2 4 6 10 16 24
@@ -18,7 +22,8 @@ quick_SEED          := 1
 quick_TAPSIM_OPTS   :=
 quick_COMPRESS_N    := 512
 quick_COMPRESS_PHIS := 0.82,0.85
-quick_COMPRESS_OPTS :=
+quick_COMPRESS_MODE := continuous
+quick_COMPRESS_OPTS := --mu 0
 quick_FIG2_GAMMA    := 4
 
 # paper: the paper's protocol, 500 taps discarded + 500 kept per Gamma, dense near the minimum.
@@ -31,7 +36,8 @@ paper_SEED          := 1
 paper_TAPSIM_OPTS   :=
 paper_COMPRESS_N    := 512
 paper_COMPRESS_PHIS := 0.82,0.85
-paper_COMPRESS_OPTS :=
+paper_COMPRESS_MODE := continuous
+paper_COMPRESS_OPTS := --mu 0
 paper_FIG2_GAMMA    := 4
 
 # tiny: the CTest check of the whole chain (seconds): 48 grains in a 6.39 d wide box.
@@ -44,5 +50,6 @@ tiny_SEED           := 1
 tiny_TAPSIM_OPTS    := --width 6.39
 tiny_COMPRESS_N     := 64
 tiny_COMPRESS_PHIS  := 0.82,0.85
-tiny_COMPRESS_OPTS  :=
+tiny_COMPRESS_MODE  := continuous
+tiny_COMPRESS_OPTS  := --mu 0
 tiny_FIG2_GAMMA     := 2

@@ -272,6 +272,15 @@ def main():
     ]
     if compressed:
         parts.append(state_table(compressed, "Compressed states", "state_seq"))
+        con = sqlite3.connect(f"file:{args.db}?mode=ro", uri=True)
+        for rid in sorted({s["run_id"] for s in compressed}):
+            phi_j, mu = con.execute(
+                "SELECT phi_j, (SELECT value FROM run_params p WHERE p.run_id = r.run_id AND "
+                "p.name = 'mu') FROM runs r WHERE run_id = ?", (int(rid),)).fetchone()
+            parts.append(f"<p>Compress run {rid} (μ = {mu}): jamming point φ_J = "
+                         f"{phi_j if phi_j is None else f'{phi_j:.4f}'}; one snapshot per "
+                         "requested φ (n = 1, so no CI).</p>")
+        con.close()
     else:
         parts.append("<p>No compressed run in this sweep (compress is not built in this tree).</p>")
     parts.append("<h2>Figures</h2>")

@@ -1,18 +1,18 @@
 # Fig. 6: P(f_n), f_n = F_n/<F_n>, (a) compressed states, (b) tapped states (legend by increasing
-# Gamma). Mean over each state's snapshots, 95% CI.
+# Gamma). Mean over each state's snapshots, 95% CI. A packing without forces has no P(f_n).
 W = 1200; H = 520; @TERM
 f = data.'/force_histograms.csv'
-nt = states(f, 'tapped'); nc = states(f, 'compressed')
+KT = ks(f, 'tapped'); KC = ks(f, 'compressed')
 set multiplot layout 1,2 title 'Fig. 6: distribution of normal contact forces (95% CI)'
 set xlabel 'f_n = F_n / ⟨F_n⟩'; set ylabel 'P(f_n)'
 set xrange [0:4]; set logscale y; set yrange [1e-3:*]
 set title '(a) compressed'
-if (nc > 0) {
-  plot for [k=0:nc-1] f using 'x':(of('compressed', k, 'mean')):(of('compressed', k, 'ci')) with yerrorlines lt k+1 title label(f, 'compressed', k)
+if (words(KC) > 0) {
+  plot for [w in KC] f using 'x':(of('compressed', int(w), 'mean')):(of('compressed', int(w), 'ci')) with yerrorlines lt int(w)+1 title label(f, 'compressed', int(w))
 } else {
   @EMPTY
   set logscale y; set yrange [1e-3:*]
 }
 set title '(b) tapped (force slab)'
-plot for [k=0:nt-1] f using 'x':(of('tapped', k, 'mean')):(of('tapped', k, 'ci')) with yerrorlines lt k+1 title label(f, 'tapped', k)
+plot for [w in KT] f using 'x':(of('tapped', int(w), 'mean')):(of('tapped', int(w), 'ci')) with yerrorlines lt int(w)+1 title label(f, 'tapped', int(w))
 unset multiplot

@@ -16,8 +16,9 @@ sgn = 1                            # -1 plots -q (sigma_trace.gp)
 mean(q) = sgn * column(q.'_mean')
 ci(q) = column(q.'_ci')
 
-# States of a long-form CSV (role,k,label,...): how many of a role, and the legend of one.
-states(file, role) = int(system(sprintf("awk -F, '$1 == \"%s\" { print $2 }' %s | sort -u | wc -l", role, file)))
+# States of a long-form CSV (role,k,label,...): the k of a role present in it ("0 1 3"; a state
+# can be missing, e.g. P(f_n) of a packing without forces), and the legend of one.
+ks(file, role) = system(sprintf("awk -F, '$1 == \"%s\" { print $2 }' %s | sort -nu | tr '\\n' ' '", role, file))
 label(file, role, k) = system(sprintf("awk -F, '$1 == \"%s\" && $2 == %d { gsub(/\"/, \"\", $3); print $3; exit }' %s", role, k, file))
 # A column of the rows of one state (role, k) and quantity q (NaN elsewhere, so not plotted).
 of(role, k, c) = (strcol('role') eq role && column('k') == k) ? column(c) : NaN

@@ -16,11 +16,14 @@ CREATE TEMP VIEW steady AS
          OR (sel.role = 'compressed' AND s.seq > 0));
 
 -- One row per state: k numbers the states of a role by increasing Gamma (compressed: by seq,
--- i.e. increasing phi); label is what the figure legends show.
+-- i.e. increasing phi); label is what the figure legends show (compressed: against the run's
+-- jamming point runs.phi_j).
 CREATE TEMP VIEW states AS
   SELECT role, run_id, state_seq, gamma, phi, n,
          row_number() OVER (PARTITION BY role ORDER BY gamma, state_seq) - 1 AS k,
-         CASE role WHEN 'tapped' THEN printf('Γ = %g (φ = %.4f)', gamma, phi)
-                   ELSE printf('compressed (φ = %.3f)', phi) END AS label
-  FROM (SELECT role, run_id, state_seq, max(gamma) AS gamma, avg(phi) AS phi, count(*) AS n
+         CASE WHEN role = 'tapped' THEN printf('Γ = %g (φ = %.4f)', gamma, phi)
+              ELSE printf('compressed φ = %.3f (%s φ_J = %.3f)', phi,
+                          CASE WHEN phi < phi_j THEN 'below' ELSE 'above' END, phi_j) END AS label
+  FROM (SELECT role, run_id, state_seq, max(gamma) AS gamma, avg(phi) AS phi, count(*) AS n,
+               (SELECT phi_j FROM runs r WHERE r.run_id = steady.run_id) AS phi_j
         FROM steady GROUP BY role, run_id, state_seq);
