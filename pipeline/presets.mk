@@ -14,9 +14,9 @@
 
 # quick: the README's first command (minutes on 2 cores).
 quick_GAMMAS        := 1 2 4 6 10 16 24
-quick_ANNEAL        := 16:6 10:6 6:6 4:20 2:6
-quick_TAPS          := 60
-quick_DISCARD       := 20
+quick_ANNEAL        := 16:5 10:5 6:5 4:10 2:5
+quick_TAPS          := 45
+quick_DISCARD       := 15
 quick_N             := 512
 quick_SEED          := 1
 quick_TAPSIM_OPTS   :=
