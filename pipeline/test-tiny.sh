@@ -2,7 +2,8 @@
 # CTest pipeline_tiny: runs the tiny preset (a few taps, two Gamma, 48 grains; one small
 # compressed run when compress is built) through tapsim, compress, netan, SQL, gnuplot and the
 # report, then checks that every figure and the report exist and are not empty, that the summary
-# has one row per state, and that running make again does nothing.
+# has one row per state, and that running make again does nothing; then interrupts a second
+# sweep while it measures and checks that re-running make resumes it without redoing anything.
 # Usage: test-tiny.sh BUILD_DIR RESULTS_DIR
 set -euo pipefail
 build=$1
@@ -38,4 +39,31 @@ before=$(find "$out" -type f -newer "$out/report.html" | wc -l)
 "${mk[@]}" "$out/report.html" > "$results.rerun.log" 2>&1
 grep -q "is up to date" "$results.rerun.log" || { cat "$results.rerun.log"; fail "make did work the second time"; }
 [ "$(find "$out" -type f -newer "$out/report.html" | wc -l)" -eq "$before" ] || fail "a re-run wrote files"
+# Interrupted (SIGINT to make, as Ctrl-C) while measuring, then re-run: the unfinished runs
+# resume from their last snapshot, the finished ones are not redone (no two runs with the same
+# parameters), every run ends finished.
+resume=$results/resume
+mk2=(make --no-print-directory -C "$here" PRESET=tiny BUILD="$build" RESULTS="$resume" TAPS=60)
+db=$resume/tiny/results.db
+( set -m; "${mk2[@]}" -j 2 report > "$results.interrupted.log" 2>&1 & echo $! > "$results.pid"; wait ) &
+running_taps() {
+  sqlite3 "$db" "SELECT coalesce(max(s.seq), 0) FROM snapshots s JOIN runs r USING (run_id)
+                 WHERE r.tool = 'tapsim' AND r.status = 'running' AND s.seq > 0" 2>/dev/null || echo 0
+}
+for _ in $(seq 1 1200); do
+  [ -s "$results.pid" ] && [ "$(running_taps)" -ge 10 ] && break
+  sleep 0.1
+done
+kill -INT -- "-$(cat "$results.pid")"
+wait
+unfinished=$(sqlite3 "$db" "SELECT count(*) FROM runs WHERE status = 'running'")
+[ "$unfinished" -ge 1 ] || fail "the interrupt came too late to leave an unfinished run"
+"${mk2[@]}" -j 2 report > "$results.resumed.log" 2>&1 || { cat "$results.resumed.log"; fail "re-run failed"; }
+grep -q "resuming after snapshot" "$results.resumed.log" || fail "no run resumed"
+twice=$(sqlite3 "$db" "SELECT count(*) FROM (SELECT 1 FROM runs GROUP BY tool, params_key
+                                              HAVING count(*) > 1)")
+[ "$twice" -eq 0 ] || fail "the re-run redid a run"
+[ "$(sqlite3 "$db" "SELECT count(*) FROM runs WHERE status = 'running'")" -eq 0 ] || fail "unfinished runs left"
+[ -s "$resume/tiny/report.html" ] || fail "no report after the resumed run"
+
 echo "pipeline_tiny: ok ($(wc -l < "$out/data/tapped.csv") lines in tapped.csv)"
