@@ -148,7 +148,10 @@ class Driver {
       if (seq == n_targets && phi_j_) break;  // every snapshot stored, phi_J known
       dem::change_phi(*world_, e.phi, c_.compression.rate, report);
       if (!e.snapshot) {
-        if (!phi_j_) probe_grid(e.phi, jam);
+        if (!phi_j_) {
+          probe_grid(e.phi, jam);
+          if (phi_j_) progress.set_total(compression_steps(c_, std::max(targets.back(), e.phi)));
+        }
         continue;
       }
       dem::RelaxOutcome relax;

@@ -13,6 +13,8 @@ class Progress {
   Progress(std::string what, std::int64_t done, std::int64_t total, double interval_s, bool quiet);
   /// Reports that item `done` is finished; `detail` is appended to the line.
   void update(std::int64_t done, const std::string& detail);
+  /// Changes the amount of work (when it turns out smaller or larger than first thought).
+  void set_total(std::int64_t total) { total_ = total; }
 
  private:
   std::string what_;
