@@ -141,9 +141,13 @@ void print_table(const store::AnalysisRecord& analysis, const std::string& trans
   fmt::print("analysis {}: {}\nsteady state: {}; mean ± 95% CI (1.96 s/sqrt(n))\n",
              analysis.analysis_id, analysis.params, transient);
   for (const auto& [key, s] : states) {
-    fmt::print("\nrun {} ({})  Gamma = {}{}  n = {} (seq {}..{})\n", key.run_id, s.tool, key.gamma,
-               key.state_seq < 0 ? "" : fmt::format("  seq {}", key.state_seq), s.values[0].size(),
-               s.first_seq, s.last_seq);
+    // A compress state is one snapshot, named by its phi; a tapsim state by its Gamma.
+    const std::string state = key.state_seq < 0
+                                  ? fmt::format("Gamma = {}", key.gamma)
+                                  : fmt::format("phi = {:.6g}  seq {}", s.values[0].front(),
+                                                key.state_seq);
+    fmt::print("\nrun {} ({})  {}  n = {} (seq {}..{})\n", key.run_id, s.tool, state,
+               s.values[0].size(), s.first_seq, s.last_seq);
     for (std::size_t q = 0; q < kQuantities.size(); ++q) {
       const Stat st = stat_of(s.values[q]);
       fmt::print("  {:<12} {:>12.6g} ± {:<10.3g}\n", kQuantities[q].label, st.mean, st.ci);
