@@ -89,21 +89,50 @@ def mix(weighted, stem):
     return mean, ci
 
 
+def compare(state, weighted):
+    """Cells (name, a, ci_a, b, ci_b, relative difference, CIs separate) of phi and every
+    descriptor: `state` against the weighted mix of other states."""
+    cells = []
+    for stem, name, _ in [("phi", "φ", 1)] + DESCRIPTORS:
+        a, ca = value(state, stem)
+        b, cb = mix(weighted, stem)
+        rel = (b - a) / abs(a) if a else float("nan")
+        cells.append((name, a, ca, b, cb, rel, abs(b - a) > ca + cb))
+    return cells
+
+
 def key_test(states, m):
     """Rows of the equal-phi comparison: each low-Gamma state against the high-Gamma branch."""
-    low, high = states[:m], states[m + 1:]
     rows = []
-    for s in low:
-        phi = float(s["phi_mean"])
-        weighted, how = partner(phi, high)
-        cells = []
-        for stem, name, _ in [("phi", "φ", 1)] + DESCRIPTORS:
-            a, ca = value(s, stem)
-            b, cb = mix(weighted, stem)
-            rel = (b - a) / abs(a) if a else float("nan")
-            cells.append((name, a, ca, b, cb, rel, abs(b - a) > ca + cb))
-        rows.append((s, how, cells))
+    for s in states[:m]:
+        weighted, how = partner(float(s["phi_mean"]), states[m + 1:])
+        rows.append((f"Γ = {s['gamma']}", how, compare(s, weighted)))
     return rows
+
+
+def equal_phi_pairs(states):
+    """Every pair of tapped states at different Gamma whose phi CIs overlap."""
+    rows = []
+    for i, s in enumerate(states):
+        for t in states[i + 1:]:
+            (a, ca), (b, cb) = value(s, "phi"), value(t, "phi")
+            if abs(b - a) <= ca + cb:
+                rows.append((f"Γ = {s['gamma']} vs {t['gamma']}", "", compare(s, [(t, 1.0)])))
+    return rows
+
+
+def comparison_table(rows, first):
+    if not rows:
+        return "<p><em>none</em></p>"
+    head = "".join(f"<th>{html.escape(c[0])}</th>" for c in rows[0][2])
+    body = []
+    for label, how, cells in rows:
+        tds = "".join(
+            f'<td class="{"sep" if sep else "ovl"}">{rel:+.1%}<br><small>{a:.4g}±{ca:.2g} vs '
+            f'{b:.4g}±{cb:.2g}</small></td>' for _, a, ca, b, cb, rel, sep in cells)
+        body.append(f"<tr><td>{html.escape(label)}<br><small>{html.escape(how)}</small></td>"
+                    f"{tds}</tr>")
+    return f"<table><tr><th>{first}</th>{head}</tr>{''.join(body)}</table>"
 
 
 def ci95(xs):
@@ -177,30 +206,27 @@ def state_table(states, title, key, stat=None):
             f"<th>φ</th>{head}</tr>{''.join(rows)}</table>")
 
 
+LEGEND = ("A cell is the relative difference (second − first)/|first|; <span class=\"sep\">"
+          "green</span>: the two 95% CIs do not overlap (the descriptor tells the states apart), "
+          "<span class=\"ovl\">grey</span>: they overlap. The φ column checks the pairing: it "
+          "should overlap.")
+
+
 def key_test_html(states, m):
+    pairs = ("<h3>Pairs of states at equal φ anywhere in the sweep</h3><p>Every two tapped "
+             "states at different Γ whose φ CIs overlap: the paper's question (are states of "
+             "equal φ reached with different Γ the same?) without the minimum. " + LEGEND +
+             "</p>" + comparison_table(equal_phi_pairs(states), "states"))
     if m is None:
         return ("<p><strong>No interior φ minimum in this sweep</strong> (the lowest φ is at an "
                 "end of the Γ range, or there are fewer than three states): there are no two "
-                "branches to compare.</p>")
-    rows = key_test(states, m)
-    names = [c[0] for c in rows[0][2]] if rows else []
-    head = "".join(f"<th>{html.escape(n)}</th>" for n in names)
-    body = []
-    for s, how, cells in rows:
-        tds = "".join(
-            f'<td class="{"sep" if sep else "ovl"}">{rel:+.1%}<br><small>{a:.4g}±{ca:.2g} vs '
-            f'{b:.4g}±{cb:.2g}</small></td>' for _, a, ca, b, cb, rel, sep in cells)
-        body.append(f"<tr><td>Γ = {s['gamma']}<br><small>{html.escape(how)}</small></td>{tds}</tr>")
+                "branches to compare.</p>" + pairs)
     mins = states[m]
     return (f"<p>φ has its minimum at <strong>Γ = {mins['gamma']}</strong> (φ = "
             f"{fmt(*value(mins, 'phi'), digits=5)}). Each state of the low-Γ branch is compared "
             "with the high-Γ branch at the same φ (interpolated linearly between the two "
-            "neighbouring high-Γ states that bracket its φ, else the closest one). A cell is the "
-            "relative difference (high − low)/|low|; <span class=\"sep\">green</span>: the two "
-            "95% CIs do not overlap (the descriptor separates the branches), "
-            "<span class=\"ovl\">grey</span>: they overlap. The φ column checks the pairing: "
-            "it should overlap.</p>"
-            f"<table><tr><th>low-Γ state</th>{head}</tr>{''.join(body)}</table>")
+            "neighbouring high-Γ states that bracket its φ, else the closest one). " + LEGEND +
+            "</p>" + comparison_table(key_test(states, m), "low-Γ state") + pairs)
 
 
 def stationarity_note(states, stat):
@@ -240,6 +266,10 @@ def main():
               f"{fmt(*value(s, 'phi'), digits=5)}  {status}{mark}")
     if m is None:
         print("  no interior minimum of phi in this sweep")
+    for label, _, cells in equal_phi_pairs(tapped):
+        shown = ", ".join(f"{n} {rel:+.1%}{'*' if sep else ''}" for n, _, _, _, _, rel, sep in cells
+                          if n in ("⟨k⟩", "⟨l⟩", "D", "triangles", "hexagons"))
+        print(f"  equal phi, {label}: {shown}  (* = 95% CIs separate)")
 
     run_rows = "".join(
         f"<tr><td>{r['role']}</td><td>{r['stage'] if r['role'] == 'anneal' else ''}</td>"
