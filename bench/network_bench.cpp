@@ -47,7 +47,7 @@ Packing synthetic_bed(std::uint64_t seed) {
   return p;
 }
 
-void BM_AnalyzeSnapshot512(benchmark::State& state) {
+void BM_AnalyzeWholeBed512(benchmark::State& state) {
   const Packing p = synthetic_bed(42);
   gn::network::AnalysisConfig cfg;  // whole packing, default 31-value f* grid
   for (auto _ : state) {
@@ -59,13 +59,14 @@ void BM_AnalyzeSnapshot512(benchmark::State& state) {
   state.counters["snapshots/s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_AnalyzeSnapshot512)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AnalyzeWholeBed512)->Unit(benchmark::kMicrosecond);
 
 // The same analysis as `netan analyze` with its defaults on a real tapped-bed packing: the
 // paper's settled 512-grain deposit (every contact with its force, walls included), topology
 // over the whole bed, force metrics over the force slab (10 d high, centred 10 d above the
-// floor). BM_AnalyzeSnapshot512 is the harder case of a force region as large as the bed.
-void BM_AnalyzeTappedSnapshot512(benchmark::State& state) {
+// floor): the workload. BM_AnalyzeWholeBed512 is the harder case of a force region as
+// large as the bed, on a synthetic lattice-like bed.
+void BM_AnalyzeSnapshot512(benchmark::State& state) {
   const gn::dem::World& bed = gn::bench::settled_bed();
   Packing p;
   p.x = bed.particles().x;
@@ -83,7 +84,7 @@ void BM_AnalyzeTappedSnapshot512(benchmark::State& state) {
   state.counters["snapshots/s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_AnalyzeTappedSnapshot512)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AnalyzeSnapshot512)->Unit(benchmark::kMicrosecond);
 
 // <l> and D alone on the same contact network, for comparison with igraph / NetworkX.
 void BM_AllPairs512(benchmark::State& state) {
