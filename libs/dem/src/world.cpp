@@ -7,6 +7,7 @@
 #include "gn/core/error.hpp"
 #include "integrator.hpp"
 #include "pair_forces.hpp"
+#include "simd.hpp"
 
 namespace gn::dem {
 namespace {
@@ -89,7 +90,7 @@ void World::wall_forces(std::size_t k) {
 }
 
 void World::pair_forces() {
-  detail::add_pair_forces(pairs_, p_, law_, config_.dt, detail::PlainSeparation{});
+  detail::add_pair_forces(pairs_, p_, law_, config_.dt, detail::PlainSeparation{}, pair_scratch_);
 }
 
 const std::vector<double>& World::weights() {
@@ -123,7 +124,7 @@ void World::compute_forces() {
   pair_forces();
 }
 
-void World::step(const BoxState& box_next) {
+GN_DEM_AVX2_CLONES void World::step(const BoxState& box_next) {
   Particles& p = p_;
   const std::size_t n = p.size();
   const double* const weight = weights().data();
