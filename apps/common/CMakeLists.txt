@@ -5,4 +5,5 @@ gn_add_library(app
     src/main_wrapper.cpp
     src/progress.cpp
     src/state_rows.cpp
+    src/validate.cpp
   PUBLIC_DEPS gn::core gn::dem gn::store Boost::program_options)

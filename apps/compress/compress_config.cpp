@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "gn/app/run_params.hpp"
+#include "gn/app/validate.hpp"
 #include "gn/core/error.hpp"
 
 namespace gn::compress {
@@ -63,14 +64,7 @@ void Config::validate() {
   }
   phi = fmt::format("{}", fmt::join(t, ","));
 
-  const auto& k = world.contact;
-  if (!(k.kn > 0.0)) usage_error("--kn must be positive, got {}", k.kn);
-  if (!(k.ks > 0.0)) usage_error("--ks must be positive, got {}", k.ks);
-  if (!(k.gamma_n >= 0.0)) usage_error("--gamma-n must be >= 0, got {}", k.gamma_n);
-  if (!(k.gamma_s >= 0.0)) usage_error("--gamma-s must be >= 0, got {}", k.gamma_s);
-  if (!(k.mu >= 0.0)) usage_error("--mu must be >= 0, got {}", k.mu);
-  if (!(world.dt > 0.0)) usage_error("--dt must be positive, got {}", world.dt);
-  if (!(world.skin > 0.0)) usage_error("--skin must be positive, got {}", world.skin);
+  app::validate_contact(world.contact, world.dt, world.skin);
   const auto& q = compression;
   if (!(q.rate > 0.0 && q.rate * world.dt < 1e-3))
     usage_error("--rate must be positive and well below 1/dt (< 1e-3/dt), got {}", q.rate);

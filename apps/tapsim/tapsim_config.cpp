@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "gn/app/run_params.hpp"
+#include "gn/app/validate.hpp"
 #include "gn/core/error.hpp"
 
 namespace gn::tapsim {
@@ -20,15 +21,8 @@ void Config::validate() const {
   if (!(world.width > 2.0 * radius) || !std::isfinite(world.width))
     usage_error("--width {} is not wider than a grain (diameter {})", world.width, 2.0 * radius);
   if (!(tap.nu > 0.0)) usage_error("--nu must be positive, got {}", tap.nu);
-  const auto& k = world.contact;
-  if (!(k.kn > 0.0)) usage_error("--kn must be positive, got {}", k.kn);
-  if (!(k.ks > 0.0)) usage_error("--ks must be positive, got {}", k.ks);
-  if (!(k.gamma_n >= 0.0)) usage_error("--gamma-n must be >= 0, got {}", k.gamma_n);
-  if (!(k.gamma_s >= 0.0)) usage_error("--gamma-s must be >= 0, got {}", k.gamma_s);
-  if (!(k.mu >= 0.0)) usage_error("--mu must be >= 0, got {}", k.mu);
-  if (!(world.dt > 0.0)) usage_error("--dt must be positive, got {}", world.dt);
+  app::validate_contact(world.contact, world.dt, world.skin);
   if (!(world.gravity > 0.0)) usage_error("--gravity must be positive, got {}", world.gravity);
-  if (!(world.skin > 0.0)) usage_error("--skin must be positive, got {}", world.skin);
   if (equilibrium.check_every == 0) usage_error("--check-every must be positive");
   if (!(equilibrium.v_tol > 0.0))
     usage_error("--v-tol must be positive, got {}", equilibrium.v_tol);
