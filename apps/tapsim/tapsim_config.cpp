@@ -30,22 +30,39 @@ void Config::validate() const {
     usage_error("--max-relax must be positive, got {}", equilibrium.max_relax);
   if (!(deposit_fraction > 0.0 && deposit_fraction < 0.6))
     usage_error("--deposit-fraction must be in (0, 0.6), got {}", deposit_fraction);
+  if (!(polydispersity >= 0.0 && polydispersity < 0.5))
+    usage_error("--polydispersity must be in [0, 0.5), got {}", polydispersity);
+  if (!(world.width > 2.0 * radius * (1.0 + polydispersity)))
+    usage_error("--width {} is not wider than the largest grain (diameter {})", world.width,
+                2.0 * radius * (1.0 + polydispersity));
   if (init_run < 0) usage_error("--init-run must be a run id (> 0) or 0, got {}", init_run);
   if (progress_every < 0.0) usage_error("--progress-every must be >= 0, got {}", progress_every);
 }
 
+namespace {
+
+// Parameters added after the first runs were stored: kept in run_params only when set, so
+// that runs with their defaults keep the parameters (and so resume) of the older versions.
+constexpr const char* kOptionalParams[] = {"polydispersity", "init-run"};
+
+store::Params all_params(Config c) {
+  return app::collect_params(c, [](Config& cfg, auto&& v) { visit_run_params(cfg, v); });
+}
+
+}  // namespace
+
 store::Params to_params(Config c) {
-  store::Params out =
-      app::collect_params(c, [](Config& cfg, auto&& v) { visit_run_params(cfg, v); });
-  // Stored only when set, so that runs from a deposit keep the parameters (and so resume) of
-  // the versions before --init-run.
-  if (c.init_run == Config{}.init_run) out.erase("init-run");
+  store::Params out = all_params(c);
+  const store::Params defaults = all_params(Config{});
+  for (const char* name : kOptionalParams)
+    if (out.at(name) == defaults.at(name)) out.erase(name);
   return out;
 }
 
 void from_params(Config& c, const store::Params& params) {
-  store::Params complete = params;  // a run without init-run started from a deposit
-  complete.emplace("init-run", app::param_text(Config{}.init_run));
+  store::Params complete = params;  // an optional parameter not stored had its default
+  const store::Params defaults = all_params(Config{});
+  for (const char* name : kOptionalParams) complete.emplace(name, defaults.at(name));
   app::restore_params(c, complete, [](Config& cfg, auto&& v) { visit_run_params(cfg, v); });
 }
 

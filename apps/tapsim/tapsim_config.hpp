@@ -21,7 +21,9 @@ struct Config {
 
   // The run's parameters (stored in run_params; equal parameters = the same run).
   std::int64_t n = 512;            ///< number of grains
-  double radius = 0.5;             ///< grain radius [d]
+  double radius = 0.5;             ///< grain radius [d] (mean radius if polydisperse)
+  /// Radii uniform in [radius (1 - p), radius (1 + p)] (0: the paper's monosized disks).
+  double polydispersity = 0.0;
   std::int64_t taps = 1000;        ///< taps after the deposit (paper: 500 + 500)
   std::uint64_t seed = 1;          ///< seed of the random deposit
   double deposit_fraction = 0.35;  ///< area fraction of the column the deposit falls from
@@ -60,6 +62,8 @@ void visit_run_params(Config& c, Visitor&& v) {
   v("v-tol", c.equilibrium.v_tol, "largest speed of a load-bearing grain at equilibrium");
   v("max-relax", c.equilibrium.max_relax, "relaxation time cap [sqrt(d/g)], flagged if hit");
   v("deposit-fraction", c.deposit_fraction, "area fraction of the initial dilute column");
+  v("polydispersity", c.polydispersity,
+    "radii uniform in [radius (1 - p), radius (1 + p)], mass ~ area; 0: monosized (paper)");
   v("init-run", c.init_run,
     "start from the last snapshot of this finished tapsim run (same database) instead of a "
     "random deposit; 0: deposit");

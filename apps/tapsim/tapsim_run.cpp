@@ -162,6 +162,7 @@ int run(Config config) {
       dem::DepositParams dep;
       dep.n = static_cast<int>(config.n);
       dep.radius = config.radius;
+      dep.polydispersity = config.polydispersity;
       dep.width = config.world.width;
       dep.area_fraction = config.deposit_fraction;
       dep.seed = config.seed;

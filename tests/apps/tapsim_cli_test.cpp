@@ -77,6 +77,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{{"--gamma", "4", "--taps", "-1"}, "--taps"},
                       BadInput{{"--gamma", "four"}, "gamma"},
                       BadInput{{"--gamma", "4", "--dt", "0"}, "--dt"},
+                      BadInput{{"--gamma", "4", "--polydispersity", "0.5"}, "--polydispersity"},
+                      BadInput{{"--gamma", "4", "--polydispersity", "0.2", "--width", "1.1"},
+                               "1.1"},
                       BadInput{{"--gamma", "2", "--init-run", "-1"}, "--init-run must be"},
                       BadInput{{"--gamma", "2", "--init-run", "9"}, "no tapsim run 9"},
                       // run 1 has 24 grains in a 4.39 d box
@@ -196,6 +199,35 @@ TEST(Tapsim, TwoProcessesWritingOneDatabaseBothFinish) {
     EXPECT_EQ(st.column_int(1), 26);
   }
   EXPECT_EQ(runs, 2);
+}
+
+TEST(Tapsim, PolydisperseRunStoresItsRadiiAndTheParameterOnlyWhenSet) {
+  TempDir dir;
+  const std::string db = dir.file("poly.db");
+  ASSERT_EQ(run_process(tapsim(db, {"--gamma", "2", "--taps", "1"}), dir.file("a")).exit_code, 0);
+  const auto r = run_process(tapsim(db, {"--gamma", "2", "--taps", "1", "--polydispersity", "0.1"}),
+                             dir.file("b"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("run 2:"), std::string::npos) << r.out;  // a different run from run 1
+  store::Database check(db, store::OpenMode::ReadOnly);
+  store::Statement param(check, "SELECT run_id, value FROM run_params WHERE name = 'polydispersity'");
+  ASSERT_TRUE(param.step());
+  EXPECT_EQ(param.column_int(0), 2);
+  EXPECT_EQ(param.column_text(1), "0.1");
+  EXPECT_FALSE(param.step());  // run 1 (monosized) does not store it
+  store::Statement radii(check,
+                         "SELECT min(r), max(r), count(DISTINCT r) FROM particles p JOIN snapshots s "
+                         "ON p.snapshot_id = s.snapshot_id WHERE s.run_id = ?");
+  radii.bind(1, std::int64_t{2});
+  ASSERT_TRUE(radii.step());
+  EXPECT_GE(radii.column_double(0), 0.45);
+  EXPECT_LE(radii.column_double(1), 0.55);
+  EXPECT_EQ(radii.column_int(2), 24);
+  radii.reset();
+  radii.bind(1, std::int64_t{1});
+  ASSERT_TRUE(radii.step());
+  EXPECT_EQ(radii.column_double(0), 0.5);
+  EXPECT_EQ(radii.column_double(1), 0.5);
 }
 
 TEST(Tapsim, InitRunStartsFromTheLastSnapshotOfAnotherRunAndStoresIt) {

@@ -1,6 +1,7 @@
 gn_add_test(dem_test
   SOURCES
     contact_law_test.cpp
+    deposit_test.cpp
     restitution_test.cpp
     floor_test.cpp
     friction_test.cpp
