@@ -56,3 +56,5 @@ if(GN_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+add_subdirectory(pipeline)

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "gn/app/run_params.hpp"
+#include "gn/app/validate.hpp"
 #include "gn/core/error.hpp"
 
 namespace gn::tapsim {
@@ -20,15 +21,8 @@ void Config::validate() const {
   if (!(world.width > 2.0 * radius) || !std::isfinite(world.width))
     usage_error("--width {} is not wider than a grain (diameter {})", world.width, 2.0 * radius);
   if (!(tap.nu > 0.0)) usage_error("--nu must be positive, got {}", tap.nu);
-  const auto& k = world.contact;
-  if (!(k.kn > 0.0)) usage_error("--kn must be positive, got {}", k.kn);
-  if (!(k.ks > 0.0)) usage_error("--ks must be positive, got {}", k.ks);
-  if (!(k.gamma_n >= 0.0)) usage_error("--gamma-n must be >= 0, got {}", k.gamma_n);
-  if (!(k.gamma_s >= 0.0)) usage_error("--gamma-s must be >= 0, got {}", k.gamma_s);
-  if (!(k.mu >= 0.0)) usage_error("--mu must be >= 0, got {}", k.mu);
-  if (!(world.dt > 0.0)) usage_error("--dt must be positive, got {}", world.dt);
+  app::validate_contact(world.contact, world.dt, world.skin);
   if (!(world.gravity > 0.0)) usage_error("--gravity must be positive, got {}", world.gravity);
-  if (!(world.skin > 0.0)) usage_error("--skin must be positive, got {}", world.skin);
   if (equilibrium.check_every == 0) usage_error("--check-every must be positive");
   if (!(equilibrium.v_tol > 0.0))
     usage_error("--v-tol must be positive, got {}", equilibrium.v_tol);
@@ -36,15 +30,40 @@ void Config::validate() const {
     usage_error("--max-relax must be positive, got {}", equilibrium.max_relax);
   if (!(deposit_fraction > 0.0 && deposit_fraction < 0.6))
     usage_error("--deposit-fraction must be in (0, 0.6), got {}", deposit_fraction);
+  if (!(polydispersity >= 0.0 && polydispersity < 0.5))
+    usage_error("--polydispersity must be in [0, 0.5), got {}", polydispersity);
+  if (!(world.width > 2.0 * radius * (1.0 + polydispersity)))
+    usage_error("--width {} is not wider than the largest grain (diameter {})", world.width,
+                2.0 * radius * (1.0 + polydispersity));
+  if (init_run < 0) usage_error("--init-run must be a run id (> 0) or 0, got {}", init_run);
   if (progress_every < 0.0) usage_error("--progress-every must be >= 0, got {}", progress_every);
 }
 
-store::Params to_params(Config c) {
+namespace {
+
+// Parameters added after the first runs were stored: kept in run_params only when set, so
+// that runs with their defaults keep the parameters (and so resume) of the older versions.
+constexpr const char* kOptionalParams[] = {"polydispersity", "init-run"};
+
+store::Params all_params(Config c) {
   return app::collect_params(c, [](Config& cfg, auto&& v) { visit_run_params(cfg, v); });
 }
 
+}  // namespace
+
+store::Params to_params(Config c) {
+  store::Params out = all_params(c);
+  const store::Params defaults = all_params(Config{});
+  for (const char* name : kOptionalParams)
+    if (out.at(name) == defaults.at(name)) out.erase(name);
+  return out;
+}
+
 void from_params(Config& c, const store::Params& params) {
-  app::restore_params(c, params, [](Config& cfg, auto&& v) { visit_run_params(cfg, v); });
+  store::Params complete = params;  // an optional parameter not stored had its default
+  const store::Params defaults = all_params(Config{});
+  for (const char* name : kOptionalParams) complete.emplace(name, defaults.at(name));
+  app::restore_params(c, complete, [](Config& cfg, auto&& v) { visit_run_params(cfg, v); });
 }
 
 }  // namespace gn::tapsim
