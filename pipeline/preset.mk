@@ -24,6 +24,7 @@ N             := $($(PRESET)_N)
 SEED          := $($(PRESET)_SEED)
 TAPSIM_OPTS   := $($(PRESET)_TAPSIM_OPTS)
 COMPRESS_N    := $($(PRESET)_COMPRESS_N)
+COMPRESS_SEEDS := $($(PRESET)_COMPRESS_SEEDS)
 COMPRESS_PHIS := $($(PRESET)_COMPRESS_PHIS)
 COMPRESS_MODE := $($(PRESET)_COMPRESS_MODE)
 COMPRESS_OPTS := $($(PRESET)_COMPRESS_OPTS)
@@ -79,17 +80,22 @@ TAP_STAMPS  := $(foreach g,$(shell printf '%s\n' $(GAMMAS) | sort -g -r),$(RUNS)
 $(RUNS)/tap-g%-$(MEASURE_TAG).run: $(ANNEAL_LAST) | $(TAPSIM)
 	$(call run_tapsim,$*,$(TAPS),$(if $(ANNEAL_LAST),--init-run $$(cat $<)))
 
-# One compressed run (periodic box, no gravity) with a snapshot at each of COMPRESS_PHIS.
+# One compressed run (periodic box, no gravity) per seed of COMPRESS_SEEDS, each with a snapshot
+# at each of COMPRESS_PHIS; the figures pool the packings of equal phi.
 ifneq ($(HAVE_COMPRESS),)
 comma := ,
-COMPRESS_STAMP := $(RUNS)/compress-n$(COMPRESS_N)-$(call hash,$(subst $(comma),_,$(COMPRESS_PHIS)) $(COMPRESS_MODE) $(SEED) $(COMPRESS_OPTS)).run
-$(COMPRESS_STAMP): | $(COMPRESS)
+compress_stamp = $(RUNS)/compress-n$(COMPRESS_N)-$(call hash,$(subst $(comma),_,$(COMPRESS_PHIS)) $(COMPRESS_MODE) $(1) $(COMPRESS_OPTS)).run
+COMPRESS_STAMP := $(foreach s,$(COMPRESS_SEEDS),$(call compress_stamp,$(s)))
+define compress_rule
+$(call compress_stamp,$(1)): | $(COMPRESS)
 	@mkdir -p $(RUNS)
-	$(COMPRESS) --db $(DB) --n $(COMPRESS_N) --phi $(COMPRESS_PHIS) --mode $(COMPRESS_MODE) --seed $(SEED) \
-	  $(COMPRESS_OPTS) --progress-every $(PROGRESS_EVERY) 2>&1 >$@.out | sed -u 's/^/  [compress] /'
-	@sed 's/^/  [compress] /' $@.out
-	@sed -n 's/^run \([0-9][0-9]*\)[: ].*/\1/p' $@.out | head -n 1 > $@.tmp && test -s $@.tmp
-	@mv $@.tmp $@
+	$(COMPRESS) --db $(DB) --n $(COMPRESS_N) --phi $(COMPRESS_PHIS) --mode $(COMPRESS_MODE) --seed $(1) \
+	  $(COMPRESS_OPTS) --progress-every $(PROGRESS_EVERY) 2>&1 >$$@.out | sed -u 's/^/  [compress seed $(1)] /'
+	@sed 's/^/  [compress seed $(1)] /' $$@.out
+	@sed -n 's/^run \([0-9][0-9]*\)[: ].*/\1/p' $$@.out | head -n 1 > $$@.tmp && test -s $$@.tmp
+	@mv $$@.tmp $$@
+endef
+$(foreach s,$(COMPRESS_SEEDS),$(eval $(call compress_rule,$(s))))
 else
 COMPRESS_STAMP :=
 endif

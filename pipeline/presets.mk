@@ -5,7 +5,8 @@
 # from the highest Gamma down, the first from a random deposit (seed SEED), each next one from
 # the last snapshot of the one before (tapsim --init-run). Every Gamma of GAMMAS is then one
 # measurement run of TAPS taps from the anneal's last packing; the first DISCARD taps of each are
-# the transient. One compress run (COMPRESS_N grains) stores the packings at COMPRESS_PHIS.
+# the transient. One compress run (COMPRESS_N grains) per seed of COMPRESS_SEEDS stores the
+# packings at COMPRESS_PHIS; Figs. 5 and 6 pool the packings of equal phi over the seeds.
 # TAPSIM_OPTS / COMPRESS_OPTS are extra options for every tapsim / compress run. The compressed
 # reference is frictionless (--mu 0): its jamming point is then phi_J = 0.840 (N = 512, seed 1),
 # between the paper's 0.82 (unjammed) and 0.85 (jammed); with mu = 0.5 it jams at 0.800, below
@@ -21,6 +22,7 @@ quick_N             := 512
 quick_SEED          := 1
 quick_TAPSIM_OPTS   :=
 quick_COMPRESS_N    := 512
+quick_COMPRESS_SEEDS := 1 2 3
 quick_COMPRESS_PHIS := 0.82,0.85
 quick_COMPRESS_MODE := continuous
 quick_COMPRESS_OPTS := --mu 0
@@ -35,6 +37,7 @@ paper_N             := 512
 paper_SEED          := 1
 paper_TAPSIM_OPTS   :=
 paper_COMPRESS_N    := 512
+paper_COMPRESS_SEEDS := 1 2 3 4 5
 paper_COMPRESS_PHIS := 0.82,0.85
 paper_COMPRESS_MODE := continuous
 paper_COMPRESS_OPTS := --mu 0
@@ -49,6 +52,7 @@ tiny_N              := 48
 tiny_SEED           := 1
 tiny_TAPSIM_OPTS    := --width 6.39
 tiny_COMPRESS_N     := 64
+tiny_COMPRESS_SEEDS  := 1 2
 tiny_COMPRESS_PHIS  := 0.82,0.85
 tiny_COMPRESS_MODE  := continuous
 tiny_COMPRESS_OPTS  := --mu 0

@@ -35,7 +35,7 @@ FIGURES = [
      "Γ (a–e) and φ (f–j). Two branches against φ mean that polygons tell apart states that φ "
      "does not."),
     ("fig5_force_networks", "Fig. 5. Force networks (contacts with F_n > f*⟨F_n⟩): ⟨l⟩, giant "
-     "component and polygons against f*, for the jammed compressed packing (left) and the "
+     "component and polygons against f*, for the jammed compressed packings (left) and the "
      "tapped states (right)."),
     ("fig6_force_distribution", "Fig. 6. P(f_n), f_n = F_n/⟨F_n⟩: (a) compressed below and "
      "above jamming, (b) tapped states in the force slab (legend in order of increasing Γ)."),

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# CTest pipeline_tiny: runs the tiny preset (a few taps, two Gamma, 48 grains; one small
-# compressed run when compress is built) through tapsim, compress, netan, SQL, gnuplot and the
+# CTest pipeline_tiny: runs the tiny preset (a few taps, two Gamma, 48 grains; two small
+# compressed runs when compress is built) through tapsim, compress, netan, SQL, gnuplot and the
 # report, then checks that every figure and the report exist and are not empty, that the summary
 # has one row per state, and that running make again does nothing; then interrupts a second
 # sweep while it measures and checks that re-running make resumes it without redoing anything.
@@ -29,8 +29,18 @@ grep -q 'data:image/svg+xml;base64,' "$out/report.html" || fail "report.html inl
 gammas=$(make -s --no-print-directory -C "$here" PRESET=tiny print-GAMMAS 2>/dev/null | tail -n 1)
 tapped_rows=$(($(wc -l < "$out/data/tapped.csv") - 1))
 [ "$tapped_rows" -eq "$(wc -w <<< "$gammas")" ] || fail "tapped.csv has $tapped_rows rows for Gamma = $gammas"
+# The compressed packings: one summary row per requested phi and seed; the figures' data pool
+# the seeds, one state per phi with one snapshot per seed.
 if [ -x "$build/apps/compress/compress" ]; then
-  [ "$(($(wc -l < "$out/data/compressed.csv") - 1))" -eq 2 ] || fail "compressed.csv: want 2 states"
+  seeds=$(make -s --no-print-directory -C "$here" PRESET=tiny print-COMPRESS_SEEDS 2>/dev/null | tail -n 1)
+  n_seeds=$(wc -w <<< "$seeds")
+  [ "$(($(wc -l < "$out/data/compressed.csv") - 1))" -eq $((2 * n_seeds)) ] ||
+    fail "compressed.csv: want 2 phi x $n_seeds seeds rows"
+  pooled=$(python3 -c 'import csv, sys
+print("\n".join(sorted({r["k"] + ":" + r["n"] for r in csv.DictReader(open(sys.argv[1]))
+                         if r["role"] == "compressed"})))' "$out/data/force_histograms.csv")
+  [ "$pooled" = "$(printf '0:%s\n1:%s' "$n_seeds" "$n_seeds")" ] ||
+    fail "force_histograms.csv: want 2 compressed states of $n_seeds packings, got: $pooled"
 fi
 
 # Nothing to do the second time: make -q says up to date, and a real run changes no file.

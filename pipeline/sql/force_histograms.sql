@@ -7,6 +7,6 @@ SELECT st.role, st.k, st.label, (h.lo + h.hi) / 2 AS x, st.n,
                                 - st.n * (total(h.density) / st.n) * (total(h.density) / st.n), 0)
                             / (st.n - 1) / st.n), 0) AS ci
 FROM steady sd
-JOIN states st USING (role, run_id, state_seq)
+JOIN states st USING (role, state_run, state_seq)
 JOIN force_histograms h ON h.snapshot_id = sd.snapshot_id AND h.analysis_id = sd.analysis_id
 GROUP BY st.role, st.k, h.bin ORDER BY st.role, st.k, h.bin;

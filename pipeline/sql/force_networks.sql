@@ -7,7 +7,7 @@ WITH per_snapshot AS (
          coalesce(c.n3, 0) AS n3, coalesce(c.n4, 0) AS n4, coalesce(c.n5, 0) AS n5,
          coalesce(c.n6, 0) AS n6, coalesce(c.n7, 0) AS n7
   FROM steady sd
-  JOIN states st USING (role, run_id, state_seq)
+  JOIN states st USING (role, state_run, state_seq)
   JOIN force_networks f ON f.snapshot_id = sd.snapshot_id AND f.analysis_id = sd.analysis_id
   JOIN force_networks f0
     ON f0.snapshot_id = f.snapshot_id AND f0.analysis_id = f.analysis_id AND f0.fstar = 0

@@ -5,7 +5,7 @@
 WITH per_snapshot AS (
   SELECT st.role, st.k, st.label, p.sides AS x, p.mean_fn / m.mean_fn AS v
   FROM steady sd
-  JOIN states st USING (role, run_id, state_seq)
+  JOIN states st USING (role, state_run, state_seq)
   JOIN network_metrics m USING (snapshot_id, analysis_id)
   JOIN polygon_counts p ON p.snapshot_id = sd.snapshot_id AND p.analysis_id = sd.analysis_id
   WHERE p.fstar = 0 AND p.sides <= 9 AND m.mean_fn > 0)
