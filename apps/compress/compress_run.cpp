@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "gn/app/progress.hpp"
+#include "gn/app/run_choice.hpp"
 #include "gn/app/state_rows.hpp"
 #include "gn/core/error.hpp"
 #include "gn/core/version.hpp"
@@ -222,27 +223,9 @@ int run(Config config) {
   store::Database db(config.db, store::OpenMode::ReadWrite);
   store::RunStore runs(db);
 
-  std::int64_t run_id = 0;
-  if (config.resume) {
-    const auto found = runs.get(*config.resume);
-    if (!found || found->tool != "compress")
-      usage_error("database '{}' has no compress run {}", config.db, *config.resume);
-    if (found->status == "finished") {
-      fmt::print("run {} is already finished; nothing to do\n", found->run_id);
-      return 0;
-    }
-    from_params(config, runs.params(found->run_id));
-    config.validate();
-    run_id = found->run_id;
-  } else {
-    const auto found = runs.find("compress", to_params(config));
-    if (found && found->status == "finished") {
-      fmt::print("run {} with these parameters is already finished in '{}'; nothing to do\n",
-                 found->run_id, config.db);
-      return 0;
-    }
-    if (found) run_id = found->run_id;
-  }
+  const auto chosen = app::choose_run(runs, "compress", config);
+  if (!chosen) return 0;
+  std::int64_t run_id = *chosen;
   if (run_id != 0) {
     runs.claim(run_id);
   } else {

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "gn/app/progress.hpp"
+#include "gn/app/run_choice.hpp"
 #include "gn/app/state_rows.hpp"
 #include "gn/core/error.hpp"
 #include "gn/core/version.hpp"
@@ -97,30 +98,11 @@ int run(Config config) {
   store::RunStore runs(db);
   store::SnapshotStore snaps(db);
 
-  std::int64_t run_id = 0;
-  if (config.resume) {
-    const auto found = runs.get(*config.resume);
-    if (!found || found->tool != "tapsim")
-      usage_error("database '{}' has no tapsim run {}", config.db, *config.resume);
-    if (found->status == "finished") {
-      fmt::print("run {} is already finished; nothing to do\n", found->run_id);
-      return 0;
-    }
-    from_params(config, runs.params(found->run_id));
-    config.validate();
-    run_id = found->run_id;
-  }
+  const auto chosen = app::choose_run(runs, "tapsim", config);
+  if (!chosen) return 0;
+  std::int64_t run_id = *chosen;
   std::optional<store::Snapshot> start;
   if (config.init_run != 0) start = initial_packing(config, runs, snaps);
-  if (!config.resume) {
-    const auto found = runs.find("tapsim", to_params(config));
-    if (found && found->status == "finished") {
-      fmt::print("run {} with these parameters is already finished in '{}'; nothing to do\n",
-                 found->run_id, config.db);
-      return 0;
-    }
-    if (found) run_id = found->run_id;
-  }
 
   std::optional<dem::World> world;
   std::int64_t seq = 0;
