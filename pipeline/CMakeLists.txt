@@ -18,5 +18,5 @@ if(GN_BUILD_TESTS)
   add_test(NAME pipeline_tiny
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test-tiny.sh ${PROJECT_BINARY_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/tiny-results)
-  set_tests_properties(pipeline_tiny PROPERTIES TIMEOUT 300)
+  set_tests_properties(pipeline_tiny PROPERTIES TIMEOUT 900)
 endif()

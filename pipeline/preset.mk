@@ -131,8 +131,9 @@ $(DATA)/summary_all.csv: $(OUT)/analysis.stamp $(KEY)
 $(DATA)/tapped.csv $(DATA)/compressed.csv &: $(DATA)/summary_all.csv $(DATA)/runs.csv
 	$(PY) $(CURDIR)/select_states.py $(DATA)/runs.csv $< $(DATA)/tapped.csv $(DATA)/compressed.csv
 
-# The SQL of sql/ on the database (read-only), with the sweep's runs in temp table sel.
-SQLITE = sqlite3 -batch -readonly -csv -header \
+# The SQL of sql/ on the database (read-only), with the sweep's runs in temp table sel. Several
+# run at once under make -j: the busy timeout makes one wait while another opens the WAL.
+SQLITE = sqlite3 -batch -readonly -csv -header -cmd ".timeout 10000" \
   -cmd "CREATE TEMP TABLE sel (role TEXT, stage INTEGER, run_id INTEGER, gamma REAL)" \
   -cmd ".import --csv --skip 1 $(DATA)/runs.csv sel" \
   -cmd "CREATE TEMP TABLE cfg AS SELECT $(DISCARD) AS discard, $(FIG2_GAMMA) AS fig2_gamma" \
