@@ -20,14 +20,15 @@ CREATE TEMP VIEW steady AS
 
 -- One row per state: k numbers the states of a role by increasing Gamma (compressed: by seq,
 -- i.e. increasing phi); label is what the figure legends show (compressed: against the mean
--- jamming point runs.phi_j of its runs, and how many packings it pools).
+-- jamming point runs.phi_j of its runs, and how many packings it pools; no commas: the plots
+-- read labels with awk -F,).
 CREATE TEMP VIEW states AS
   SELECT role, state_run, state_seq, gamma, phi, n,
          row_number() OVER (PARTITION BY role ORDER BY gamma, state_seq) - 1 AS k,
          CASE WHEN role = 'tapped' THEN printf('Γ = %g (φ = %.4f)', gamma, phi)
               ELSE printf('compressed φ = %.3f (%s φ_J = %.3f%s)', phi,
                           CASE WHEN phi < phi_j THEN 'below' ELSE 'above' END, phi_j,
-                          CASE WHEN n > 1 THEN printf(', %d packings', n) ELSE '' END) END
+                          CASE WHEN n > 1 THEN printf('; %d packings', n) ELSE '' END) END
            AS label
   FROM (SELECT sd.role, sd.state_run, sd.state_seq, max(sd.gamma) AS gamma, avg(sd.phi) AS phi,
                count(*) AS n, avg(r.phi_j) AS phi_j
