@@ -18,8 +18,12 @@ void Config::validate() const {
   if (!(tap.gamma >= 0.0) || !std::isfinite(tap.gamma))
     usage_error("--gamma must be >= 0, got {}", tap.gamma);
   if (!(radius > 0.0)) usage_error("--radius must be positive, got {}", radius);
-  if (!(world.width > 2.0 * radius) || !std::isfinite(world.width))
-    usage_error("--width {} is not wider than a grain (diameter {})", world.width, 2.0 * radius);
+  if (!(polydispersity >= 0.0 && polydispersity < 0.5))
+    usage_error("--polydispersity must be in [0, 0.5), got {}", polydispersity);
+  const double largest = 2.0 * radius * (1.0 + polydispersity);  // diameter
+  if (!(world.width > largest) || !std::isfinite(world.width))
+    usage_error("--width {} is not wider than {} (diameter {})", world.width,
+                polydispersity > 0.0 ? "the largest grain" : "a grain", largest);
   if (!(tap.nu > 0.0)) usage_error("--nu must be positive, got {}", tap.nu);
   app::validate_contact(world.contact, world.dt, world.skin);
   if (!(world.gravity > 0.0)) usage_error("--gravity must be positive, got {}", world.gravity);
@@ -30,11 +34,6 @@ void Config::validate() const {
     usage_error("--max-relax must be positive, got {}", equilibrium.max_relax);
   if (!(deposit_fraction > 0.0 && deposit_fraction < 0.6))
     usage_error("--deposit-fraction must be in (0, 0.6), got {}", deposit_fraction);
-  if (!(polydispersity >= 0.0 && polydispersity < 0.5))
-    usage_error("--polydispersity must be in [0, 0.5), got {}", polydispersity);
-  if (!(world.width > 2.0 * radius * (1.0 + polydispersity)))
-    usage_error("--width {} is not wider than the largest grain (diameter {})", world.width,
-                2.0 * radius * (1.0 + polydispersity));
   if (init_run < 0) usage_error("--init-run must be a run id (> 0) or 0, got {}", init_run);
   if (progress_every < 0.0) usage_error("--progress-every must be >= 0, got {}", progress_every);
 }
