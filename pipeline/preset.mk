@@ -22,6 +22,7 @@ TAPS          := $($(PRESET)_TAPS)
 DISCARD       := $($(PRESET)_DISCARD)
 N             := $($(PRESET)_N)
 SEED          := $($(PRESET)_SEED)
+NU            := $($(PRESET)_NU)
 TAPSIM_OPTS   := $($(PRESET)_TAPSIM_OPTS)
 COMPRESS_N    := $($(PRESET)_COMPRESS_N)
 COMPRESS_SEEDS := $($(PRESET)_COMPRESS_SEEDS)
@@ -43,7 +44,7 @@ PY   := python3
 
 # ---- runs ---------------------------------------------------------------------------------------
 hash = $(shell printf '%s' '$(1)' | md5sum | cut -c1-10)
-TAPSIM_ARGS := --n $(N) --seed $(SEED) $(TAPSIM_OPTS)
+TAPSIM_ARGS := --n $(N) --seed $(SEED) $(if $(NU),--nu $(NU)) $(TAPSIM_OPTS)
 
 # $(call run_tapsim,GAMMA,TAPS,EXTRA ARGS): one tapsim run into the database; the stamp ($@) gets
 # the run id from tapsim's "run N: ..." line. Progress lines go to stderr, labelled by Gamma.

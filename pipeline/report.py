@@ -10,6 +10,7 @@ import base64
 import csv
 import datetime
 import html
+import math
 import os
 import sqlite3
 
@@ -180,6 +181,28 @@ def run_times(db, run_ids):
     return out
 
 
+def tap_model(db, run_ids):
+    """One sentence on the tap and the bed of the tapsim runs, from their stored parameters."""
+    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    marks = ",".join("?" * len(run_ids))
+    values = {}
+    for name, value in con.execute(
+            f"SELECT DISTINCT name, value FROM run_params WHERE run_id IN ({marks}) AND name IN "
+            "('nu', 'n', 'width', 'mu', 'polydispersity') ORDER BY value", run_ids):
+        values.setdefault(name, []).append(value)
+    con.close()
+    if "nu" not in values:
+        return ""
+    nus = [float(v) for v in values["nu"]]
+    taps = " and ".join(f"ν = {nu:g} √(g/d) (2πν = {2 * math.pi * nu:.4g}, lasting "
+                        f"{0.5 / nu:.3g} √(d/g))" for nu in nus)
+    bed = ", ".join(f"{label} {' / '.join(values[name])}" for name, label in
+                    (("n", "N ="), ("width", "width"), ("mu", "μ ="),
+                     ("polydispersity", "polydispersity")) if name in values)
+    return (f"<p>Taps: the box follows A sin(2πνt) for half a period, {taps}; "
+            f"Γ = A(2πν)²/g. Bed: {bed}.</p>")
+
+
 def figure_html(figures, name, caption):
     path = os.path.join(figures, name + ".svg")
     if not os.path.exists(path):
@@ -296,6 +319,8 @@ def main():
         f"first {args.discard} of each measurement run; mean ± 95% confidence interval "
         "(1.96 s/√n over the snapshots, which are correlated from tap to tap: the true "
         "uncertainty is larger).</p>",
+        tap_model(args.db, [int(r["run_id"]) for r in runs
+                            if r["run_id"] and r["role"] in ("anneal", "tapped")]),
         "<h2>Key test: equal φ on the two sides of the minimum</h2>", key_test_html(tapped, m),
         stationarity_note(tapped, stat),
         state_table(tapped, "Tapped states", "gamma", stat),

@@ -29,6 +29,13 @@ grep -q 'data:image/svg+xml;base64,' "$out/report.html" || fail "report.html inl
 gammas=$(make -s --no-print-directory -C "$here" PRESET=tiny print-GAMMAS 2>/dev/null | tail -n 1)
 tapped_rows=$(($(wc -l < "$out/data/tapped.csv") - 1))
 [ "$tapped_rows" -eq "$(wc -w <<< "$gammas")" ] || fail "tapped.csv has $tapped_rows rows for Gamma = $gammas"
+# The preset's tap frequency reached every tapsim run (the presets do not use tapsim's default).
+nu=$(make -s --no-print-directory -C "$here" PRESET=tiny print-NU 2>/dev/null | tail -n 1)
+if [ -n "$nu" ]; then
+  other_nu=$(sqlite3 "$out/results.db" "SELECT count(*) FROM runs r WHERE r.tool = 'tapsim' AND NOT EXISTS
+               (SELECT 1 FROM run_params p WHERE p.run_id = r.run_id AND p.name = 'nu' AND p.value = '$nu')")
+  [ "$other_nu" -eq 0 ] || fail "$other_nu tapsim runs without the preset's nu = $nu"
+fi
 # The compressed packings: one summary row per requested phi and seed; the figures' data pool
 # the seeds, one state per phi with one snapshot per seed.
 if [ -x "$build/apps/compress/compress" ]; then
