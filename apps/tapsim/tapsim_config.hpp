@@ -48,7 +48,9 @@ void visit_run_params(Config& c, Visitor&& v) {
   v("width", c.world.width, "box width [d]");
   v("radius", c.radius, "grain radius [d]");
   v("seed", c.seed, "seed of the random initial deposit");
-  v("nu", c.tap.nu, "tap frequency [sqrt(g/d)]");
+  v("nu", c.tap.nu,
+    "tap frequency [sqrt(g/d)]: the box moves as A sin(2 pi nu t); the default is the paper's "
+    "pi/2 read literally, the pipeline uses 0.25 (2 pi nu = pi/2)");
   v("kn", c.world.contact.kn, "normal stiffness [mg/d]");
   v("gamma-n", c.world.contact.gamma_n, "normal damping [m sqrt(g/d)]");
   v("ks", c.world.contact.ks, "tangential stiffness [mg/d]");
