@@ -148,20 +148,22 @@ def stationarity(db, states, discard):
     """Per tapped state, whether its kept taps look like a steady state: 'frozen' when phi
     moves by less than 0.001 over them (a few times less than the tap-to-tap spread of packings
     that rearrange: the taps are too weak, the state is its start packing, not a steady state), 'drifting' when the means of the first and second half differ by more
-    than the sum of their 95% CIs, else 'steady'. Returns {run_id: (status, drift, range)}."""
+    than the sum of their 95% CIs, else 'steady'; and how many kept snapshots are flagged as
+    not in equilibrium (relaxation stopped at max_relax). Returns
+    {run_id: (status, drift, range, capped)}."""
     con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
     out = {}
     for s in states:
-        phis = [r[0] for r in con.execute(
-            "SELECT phi FROM snapshots WHERE run_id = ? AND seq > ? ORDER BY seq",
-            (int(s["run_id"]), discard))]
+        rows = con.execute("SELECT phi, flags & 1 FROM snapshots WHERE run_id = ? AND seq > ? "
+                           "ORDER BY seq", (int(s["run_id"]), discard)).fetchall()
+        phis = [phi for phi, _ in rows]
         if len(phis) < 4:
             continue
         (m1, c1), (m2, c2) = ci95(phis[:len(phis) // 2]), ci95(phis[len(phis) // 2:])
         spread = max(phis) - min(phis)
         status = ("frozen" if spread < 1e-3 else
                   "drifting" if abs(m2 - m1) > c1 + c2 else "steady")
-        out[s["run_id"]] = (status, m2 - m1, spread)
+        out[s["run_id"]] = (status, m2 - m1, spread, sum(capped for _, capped in rows))
     con.close()
     return out
 
@@ -216,13 +218,14 @@ def figure_html(figures, name, caption):
 def state_table(states, title, key, stat=None):
     head = "".join(f"<th>{html.escape(n)}</th>" for _, n, _ in DESCRIPTORS)
     if stat is not None:
-        head += "<th>φ: 2nd − 1st half</th><th>φ range</th><th>kept taps</th>"
+        head += "<th>φ: 2nd − 1st half</th><th>φ range</th><th>kept taps</th><th>capped</th>"
     rows = []
     for s in states:
         cells = "".join(f"<td>{fmt(*value(s, c))}</td>" for c, _, _ in DESCRIPTORS)
         if stat is not None:
-            status, drift, spread = stat.get(s["run_id"], ("", 0.0, 0.0))
-            cells += f"<td>{drift:+.2g}</td><td>{spread:.2g}</td><td>{status}</td>"
+            status, drift, spread, capped = stat.get(s["run_id"], ("", 0.0, 0.0, 0))
+            cells += (f"<td>{drift:+.2g}</td><td>{spread:.2g}</td><td>{status}</td>"
+                      f"<td>{capped}</td>")
         rows.append(f"<tr><td>{html.escape(s[key] or '')}</td><td>{s['n']}</td>"
                     f"<td>{fmt(*value(s, 'phi'), digits=5)}</td>{cells}</tr>")
     return (f"<h2>{title}</h2><table><tr><th>{'Γ' if key == 'gamma' else 'seq'}</th><th>n</th>"
@@ -250,6 +253,19 @@ def key_test_html(states, m):
             "with the high-Γ branch at the same φ (interpolated linearly between the two "
             "neighbouring high-Γ states that bracket its φ, else the closest one). " + LEGEND +
             "</p>" + comparison_table(key_test(states, m), "low-Γ state") + pairs)
+
+
+def capped_note(states, stat):
+    capped = [(s["gamma"], stat[s["run_id"]][3]) for s in states
+              if s["run_id"] in stat and stat[s["run_id"]][3]]
+    if not capped:
+        return ""
+    listed = ", ".join(f"Γ = {g}: {n}" for g, n in capped)
+    return ("<p class=\"warn\"><strong>Relaxation capped:</strong> " + html.escape(listed) +
+            " of the kept snapshots stopped at tapsim's <code>max_relax</code> with some grains "
+            "still moving faster than <code>v_tol</code> (<code>snapshots.flags &amp; 1</code>). "
+            "They are included in the means above; query them to judge (a few grains rolling "
+            "freely in a cavity leave the load-bearing network unchanged).</p>")
 
 
 def stationarity_note(states, stat):
@@ -284,9 +300,10 @@ def main():
     print(f"{args.preset}: phi per Gamma (taps after the first {args.discard}; mean ± 95% CI)")
     for s in tapped:
         mark = "  <- minimum" if m is not None and s is tapped[m] else ""
-        status = stat.get(s["run_id"], ("",))[0]
+        status, _, _, capped = stat.get(s["run_id"], ("", 0.0, 0.0, 0))
         print(f"  Gamma {float(s['gamma']):6g}  n {int(s['n']):4d}  phi "
-              f"{fmt(*value(s, 'phi'), digits=5)}  {status}{mark}")
+              f"{fmt(*value(s, 'phi'), digits=5)}  {status}{mark}"
+              + (f"  (relaxation capped in {capped} kept taps)" if capped else ""))
     if m is None:
         print("  no interior minimum of phi in this sweep")
     for label, _, cells in equal_phi_pairs(tapped):
@@ -322,7 +339,7 @@ def main():
         tap_model(args.db, [int(r["run_id"]) for r in runs
                             if r["run_id"] and r["role"] in ("anneal", "tapped")]),
         "<h2>Key test: equal φ on the two sides of the minimum</h2>", key_test_html(tapped, m),
-        stationarity_note(tapped, stat),
+        stationarity_note(tapped, stat), capped_note(tapped, stat),
         state_table(tapped, "Tapped states", "gamma", stat),
     ]
     if compressed:
