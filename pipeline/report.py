@@ -7,6 +7,7 @@ Usage: report.py --preset P --db results.db --data DIR --figures DIR --discard K
 """
 import argparse
 import base64
+import collections
 import csv
 import datetime
 import html
@@ -144,13 +145,18 @@ def ci95(xs):
     return m, 1.96 * (sum((x - m) ** 2 for x in xs) / (n - 1) / n) ** 0.5
 
 
+# The stationarity check of one tapped state (see stationarity()); UNCHECKED for a state with
+# too few kept taps to check.
+Check = collections.namedtuple("Check", "status drift spread capped")
+UNCHECKED = Check("", 0.0, 0.0, 0)
+
+
 def stationarity(db, states, discard):
     """Per tapped state, whether its kept taps look like a steady state: 'frozen' when phi
     moves by less than 0.001 over them (a few times less than the tap-to-tap spread of packings
     that rearrange: the taps are too weak, the state is its start packing, not a steady state), 'drifting' when the means of the first and second half differ by more
     than the sum of their 95% CIs, else 'steady'; and how many kept snapshots are flagged as
-    not in equilibrium (relaxation stopped at max_relax). Returns
-    {run_id: (status, drift, range, capped)}."""
+    not in equilibrium (relaxation stopped at max_relax). Returns {run_id: Check}."""
     con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
     out = {}
     for s in states:
@@ -163,7 +169,7 @@ def stationarity(db, states, discard):
         spread = max(phis) - min(phis)
         status = ("frozen" if spread < 1e-3 else
                   "drifting" if abs(m2 - m1) > c1 + c2 else "steady")
-        out[s["run_id"]] = (status, m2 - m1, spread, sum(capped for _, capped in rows))
+        out[s["run_id"]] = Check(status, m2 - m1, spread, sum(capped for _, capped in rows))
     con.close()
     return out
 
@@ -223,9 +229,9 @@ def state_table(states, title, key, stat=None):
     for s in states:
         cells = "".join(f"<td>{fmt(*value(s, c))}</td>" for c, _, _ in DESCRIPTORS)
         if stat is not None:
-            status, drift, spread, capped = stat.get(s["run_id"], ("", 0.0, 0.0, 0))
-            cells += (f"<td>{drift:+.2g}</td><td>{spread:.2g}</td><td>{status}</td>"
-                      f"<td>{capped}</td>")
+            c = stat.get(s["run_id"], UNCHECKED)
+            cells += (f"<td>{c.drift:+.2g}</td><td>{c.spread:.2g}</td><td>{c.status}</td>"
+                      f"<td>{c.capped}</td>")
         rows.append(f"<tr><td>{html.escape(s[key] or '')}</td><td>{s['n']}</td>"
                     f"<td>{fmt(*value(s, 'phi'), digits=5)}</td>{cells}</tr>")
     return (f"<h2>{title}</h2><table><tr><th>{'Γ' if key == 'gamma' else 'seq'}</th><th>n</th>"
@@ -256,8 +262,8 @@ def key_test_html(states, m):
 
 
 def capped_note(states, stat):
-    capped = [(s["gamma"], stat[s["run_id"]][3]) for s in states
-              if s["run_id"] in stat and stat[s["run_id"]][3]]
+    capped = [(s["gamma"], stat[s["run_id"]].capped) for s in states
+              if stat.get(s["run_id"], UNCHECKED).capped]
     if not capped:
         return ""
     listed = ", ".join(f"Γ = {g}: {n}" for g, n in capped)
@@ -269,8 +275,8 @@ def capped_note(states, stat):
 
 
 def stationarity_note(states, stat):
-    bad = [(s["gamma"], stat[s["run_id"]][0]) for s in states
-           if stat.get(s["run_id"], ("steady",))[0] != "steady"]
+    bad = [(s["gamma"], stat[s["run_id"]].status) for s in states
+           if s["run_id"] in stat and stat[s["run_id"]].status != "steady"]
     if not bad:
         return "<p>Every tapped state passes the stationarity check (table below).</p>"
     listed = ", ".join(f"Γ = {g} ({st})" for g, st in bad)
@@ -300,10 +306,10 @@ def main():
     print(f"{args.preset}: phi per Gamma (taps after the first {args.discard}; mean ± 95% CI)")
     for s in tapped:
         mark = "  <- minimum" if m is not None and s is tapped[m] else ""
-        status, _, _, capped = stat.get(s["run_id"], ("", 0.0, 0.0, 0))
+        c = stat.get(s["run_id"], UNCHECKED)
         print(f"  Gamma {float(s['gamma']):6g}  n {int(s['n']):4d}  phi "
-              f"{fmt(*value(s, 'phi'), digits=5)}  {status}{mark}"
-              + (f"  (relaxation capped in {capped} kept taps)" if capped else ""))
+              f"{fmt(*value(s, 'phi'), digits=5)}  {c.status}{mark}"
+              + (f"  (relaxation capped in {c.capped} kept taps)" if c.capped else ""))
     if m is None:
         print("  no interior minimum of phi in this sweep")
     for label, _, cells in equal_phi_pairs(tapped):

@@ -11,6 +11,8 @@ results=$2
 here=$(cd "$(dirname "$0")" && pwd)
 out=$results/tiny
 fail() { echo "pipeline_tiny: FAIL: $*" >&2; exit 1; }
+# A parameter of the tiny preset as the rules see it.
+preset_value() { make -s --no-print-directory -C "$here" PRESET=tiny "print-$1" 2>/dev/null | tail -n 1; }
 
 rm -rf "$results"
 mk=(make --no-print-directory -C "$here" PRESET=tiny BUILD="$build" RESULTS="$results")
@@ -26,11 +28,11 @@ done
 grep -q 'data:image/svg+xml;base64,' "$out/report.html" || fail "report.html inlines no figure"
 
 # One summary row per state: the two tapped Gamma, and one per requested phi of compress.
-gammas=$(make -s --no-print-directory -C "$here" PRESET=tiny print-GAMMAS 2>/dev/null | tail -n 1)
+gammas=$(preset_value GAMMAS)
 tapped_rows=$(($(wc -l < "$out/data/tapped.csv") - 1))
 [ "$tapped_rows" -eq "$(wc -w <<< "$gammas")" ] || fail "tapped.csv has $tapped_rows rows for Gamma = $gammas"
 # The preset's tap frequency reached every tapsim run (the presets do not use tapsim's default).
-nu=$(make -s --no-print-directory -C "$here" PRESET=tiny print-NU 2>/dev/null | tail -n 1)
+nu=$(preset_value NU)
 if [ -n "$nu" ]; then
   other_nu=$(sqlite3 "$out/results.db" "SELECT count(*) FROM runs r WHERE r.tool = 'tapsim' AND NOT EXISTS
                (SELECT 1 FROM run_params p WHERE p.run_id = r.run_id AND p.name = 'nu' AND p.value = '$nu')")
@@ -39,7 +41,7 @@ fi
 # The compressed packings: one summary row per requested phi and seed; the figures' data pool
 # the seeds, one state per phi with one snapshot per seed.
 if [ -x "$build/apps/compress/compress" ]; then
-  seeds=$(make -s --no-print-directory -C "$here" PRESET=tiny print-COMPRESS_SEEDS 2>/dev/null | tail -n 1)
+  seeds=$(preset_value COMPRESS_SEEDS)
   n_seeds=$(wc -w <<< "$seeds")
   [ "$(($(wc -l < "$out/data/compressed.csv") - 1))" -eq $((2 * n_seeds)) ] ||
     fail "compressed.csv: want 2 phi x $n_seeds seeds rows"
