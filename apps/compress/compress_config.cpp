@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "gn/app/run_params.hpp"
@@ -46,11 +47,15 @@ std::vector<double> Config::targets() const {
 
 void Config::validate() {
   if (db.empty()) usage_error("--db must name a file");
-  if (n < 2) usage_error("--n must be at least 2, got {}", n);
-  if (!(ratio >= 1.0) || !std::isfinite(ratio))
-    usage_error("--ratio must be >= 1 (large/small diameter), got {}", ratio);
+  app::require_within("--n", n, 2, std::numeric_limits<std::int32_t>::max(),
+                      "grains are indexed by 32-bit integers");
+  app::require_memory("--n", n, kBytesPerGrain, "grain");
+  app::require_within("--seed", seed, 0,
+                      static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()),
+                      "runs.seed is a 64-bit signed integer");
+  app::require_within("--ratio", ratio, 1.0, kMaxRatio);
   if (mode != "relaxed" && mode != "continuous")
-    usage_error("--mode must be 'relaxed' or 'continuous', got '{}'", mode);
+    usage_error("--mode must be 'relaxed' or 'continuous', got {}", gn::quoted(mode));
   if (!(phi_start > 0.0 && phi_start <= 0.5))
     usage_error("--phi-start must be in (0, 0.5] (a dilute random start), got {}", phi_start);
   if (!(phi_max > phi_start && phi_max < 1.0))
@@ -64,21 +69,42 @@ void Config::validate() {
   }
   phi = fmt::format("{}", fmt::join(t, ","));
 
-  app::validate_contact(world.contact, world.dt, world.skin);
+  // Small grains have diameter 1 (m = 1), large ones `ratio` (m = ratio^2).
+  const auto mass = [](double r) { return dem::kUnitDensity * std::numbers::pi * r * r; };
+  const app::GrainScale grains{0.5 * mass(0.5), mass(0.5 * ratio), 0.5, 0.5 * ratio};
+  app::validate_contact(world.contact, world.dt, world.skin, grains);
   const auto& q = compression;
-  if (!(q.rate > 0.0 && q.rate * world.dt < 1e-3))
+  if (!(std::isfinite(q.rate) && q.rate > 0.0 && q.rate * world.dt < 1e-3))
     usage_error("--rate must be positive and well below 1/dt (< 1e-3/dt), got {}", q.rate);
-  if (!(q.relax.drag > 0.0)) usage_error("--drag must be positive, got {}", q.relax.drag);
-  if (q.relax.check_every == 0) usage_error("--check-every must be positive");
-  if (!(q.relax.v_tol > 0.0)) usage_error("--v-tol must be positive, got {}", q.relax.v_tol);
-  if (!(q.relax.max_relax > 0.0))
-    usage_error("--max-relax must be positive, got {}", q.relax.max_relax);
-  if (!(q.p_tol > 0.0)) usage_error("--p-tol must be positive, got {}", q.p_tol);
+  app::require_steps(fmt::format("compressing to --phi-max {} at --rate {}", phi_max, q.rate),
+                     0.5 * std::log(phi_max / phi_start) / q.rate, world.dt);
+  app::require_positive("--drag", q.relax.drag);
+  if (!(q.relax.drag * world.dt <= 1.0))
+    usage_error(
+        "--drag {}: with --dt {} it removes more than the whole velocity per step "
+        "(drag dt = {:.3g} > 1)",
+        q.relax.drag, world.dt, q.relax.drag * world.dt);
+  app::require_within("--check-every", q.relax.check_every, 1,
+                      static_cast<std::uint64_t>(app::kMaxSteps));
+  app::require_within("--stable-steps", q.relax.stable_steps, 0,
+                      static_cast<std::uint64_t>(app::kMaxSteps));
+  app::require_positive("--v-tol", q.relax.v_tol, app::kMaxRestSpeed);
+  app::require_positive("--max-relax", q.relax.max_relax);
+  app::require_steps(fmt::format("--max-relax {}", q.relax.max_relax), q.relax.max_relax, world.dt);
+  app::require_positive("--p-tol", q.p_tol, 0.1);  // P = p_tol kn: overlaps ~ p_tol d
   if (!(q.probe_from > 0.0 && q.probe_from < 1.0))
     usage_error("--probe-from must be in (0, 1), got {}", q.probe_from);
-  if (!(q.probe_step > 0.0)) usage_error("--probe-step must be positive, got {}", q.probe_step);
-  if (!(q.phi_j_tol > 0.0)) usage_error("--phi-j-tol must be positive, got {}", q.phi_j_tol);
-  if (progress_every < 0.0) usage_error("--progress-every must be >= 0, got {}", progress_every);
+  app::require_positive("--probe-step", q.probe_step, 1.0);
+  // Every grid point is a full relaxation; the schedule is held in memory.
+  if (!((phi_max - q.probe_from) / q.probe_step <= kMaxProbes))
+    usage_error(
+        "--probe-step {}: the grid from --probe-from {} to --phi-max {} has more than "
+        "{} points (each one a relaxation)",
+        q.probe_step, q.probe_from, phi_max, kMaxProbes);
+  // Below 1e-8 the bracket is narrower than phi's own rounding over a few thousand grains.
+  app::require_within("--phi-j-tol", q.phi_j_tol, 1e-8, 0.1);
+  if (resume) app::require_within("--resume", *resume, 1, std::numeric_limits<std::int64_t>::max());
+  app::require_within("--progress-every", progress_every, 0.0, app::kMaxProgressEvery);
 
   // The minimum image needs a box wider than twice the longest pair reach at the densest phi.
   const double area = 0.125 * std::numbers::pi * static_cast<double>(n) * (1.0 + ratio * ratio);

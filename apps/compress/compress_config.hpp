@@ -12,6 +12,15 @@
 
 namespace gn::compress {
 
+/// Memory per grain of a compress run, an upper estimate (the grain arrays, the Verlet list with
+/// its springs, a probe's copy of the packing, the snapshot rows).
+inline constexpr double kBytesPerGrain = 8192.0;
+/// Largest --ratio: a small disk passes through the pore of three touching large ones above
+/// 1/0.1547 = 6.46.
+inline constexpr double kMaxRatio = 6.0;
+/// Most points of the jamming probe grid.
+inline constexpr double kMaxProbes = 1e4;
+
 struct Config {
   // Where and how (not part of the run's identity).
   std::string db = "results.db";

@@ -220,13 +220,18 @@ class Driver {
 
 int run(Config config) {
   config.validate();
-  store::Database db(config.db, store::OpenMode::ReadWrite);
+  // Only a command that may start a new run creates the database (--resume names a run).
+  store::Database db = app::open_run_database(
+      config.db,
+      config.resume ? std::optional(fmt::format("--resume {}", *config.resume)) : std::nullopt);
   store::RunStore runs(db);
 
   const auto chosen = app::choose_run(runs, "compress", config);
   if (!chosen) return 0;
   std::int64_t run_id = *chosen;
-  if (run_id != 0) {
+  const bool created = run_id == 0;
+  if (!created) {
+    db.require_intact();  // before the claim, the first write
     runs.claim(run_id);
   } else {
     run_id = runs.create("compress", static_cast<std::int64_t>(config.seed),
@@ -235,7 +240,8 @@ int run(Config config) {
                config.n, config.ratio, config.world.contact.mu, config.phi, config.mode,
                config.seed);
   }
-  return Driver(config, db, run_id).run();
+  return app::remove_empty_run_on_failure(runs, run_id, created,
+                                          [&] { return Driver(config, db, run_id).run(); });
 }
 
 }  // namespace gn::compress

@@ -204,28 +204,8 @@ std::size_t analyze_all(store::Database& db, const std::vector<std::int64_t>& id
 }  // namespace
 
 int analyze_command(int argc, char** argv) {
-  std::string db_path = "results.db";
-  std::int64_t run_id = 0;
-  std::string fstar = "0:3:0.1";
-  double bin_width = 0.1;
-  std::string contact_region = "whole";
-  std::string force_region = "force-slab";
-  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  po::options_description opts("netan analyze options");
-  opts.add_options()("help,h", "show this help and exit")(
-      "db", po::value(&db_path)->default_value(db_path), "results database (must exist)")(
-      "run", po::value(&run_id), "analyse only this run (default: every run)")(
-      "fstar", po::value(&fstar)->default_value(fstar),
-      "force thresholds f* (relative to <F_n>): START:STOP:STEP or a list a,b,c")(
-      "bin-width", po::value(&bin_width)->default_value(bin_width),
-      "P(f_n) histogram bin width, in units of <F_n>")(
-      "contact-region", po::value(&contact_region)->default_value(contact_region),
-      "region of the contact-network metrics: whole, phi-slab, force-slab or Y0:Y1")(
-      "force-region", po::value(&force_region)->default_value(force_region),
-      "region of the force metrics (force networks, P(f_n), Sigma): as --contact-region; "
-      "force-slab is 10 d high centred 10 d above the floor")(
-      "jobs,j", po::value(&jobs)->default_value(jobs), "analysis threads")("quiet,q",
-                                                                           "no progress lines");
+  AnalyzeOptions o;
+  const po::options_description opts = o.options();
   po::variables_map vm;
   if (!parse_options(
           argc, argv, opts,
@@ -237,26 +217,22 @@ int analyze_command(int argc, char** argv) {
     return 0;
 
   // Everything is checked before the database is opened: bad input leaves it untouched.
+  o.validate();
   AnalysisParams params;
-  params.contact = RegionSpec::parse(contact_region, "--contact-region");
-  params.force = RegionSpec::parse(force_region, "--force-region");
-  params.fstars = network::parse_fstar_spec(fstar);
+  params.contact = RegionSpec::parse(o.contact_region, "--contact-region");
+  params.force = RegionSpec::parse(o.force_region, "--force-region");
+  params.fstars = network::parse_fstar_spec(o.fstar);
   std::sort(params.fstars.begin(), params.fstars.end());
   params.fstars.erase(std::unique(params.fstars.begin(), params.fstars.end()), params.fstars.end());
-  if (!(bin_width > 0.0 && std::isfinite(bin_width)))
-    usage_error("--bin-width {}: must be a finite number > 0", bin_width);
-  params.bin_width = bin_width;
-  if (jobs < 1) usage_error("--jobs {}: must be >= 1", jobs);
-  if (!std::filesystem::exists(db_path)) usage_error("database '{}' does not exist", db_path);
-  const bool quiet = vm.count("quiet") > 0;
+  params.bin_width = o.bin_width;
+  const std::string& db_path = o.db;
+  const int jobs = static_cast<int>(o.jobs);
+  const bool quiet = o.quiet;
 
-  store::Database db(db_path, store::OpenMode::ReadWrite);
-  std::optional<std::int64_t> run;
-  if (vm.count("run")) {
-    if (!store::RunStore(db).get(run_id))
-      usage_error("database '{}' has no run {}", db_path, run_id);
-    run = run_id;
-  }
+  store::Database db(db_path, store::OpenMode::Update);
+  const std::optional<std::int64_t> run = o.run;
+  if (run && !store::RunStore(db).get(*run))
+    usage_error("--run {}: database '{}' has no run {}", *run, db_path, *run);
   store::MetricStore metrics(db);
   const std::string key = params.key();
   std::optional<store::AnalysisRecord> analysis = metrics.find_analysis(key);

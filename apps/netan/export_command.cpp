@@ -114,16 +114,8 @@ std::vector<std::string> write_lammps(const store::Snapshot& s, const std::strin
 }  // namespace
 
 int export_command(int argc, char** argv) {
-  std::string db_path = "results.db";
-  std::int64_t snapshot_id = 0;
-  std::string format;
-  std::string prefix;
-  po::options_description opts("netan export options");
-  opts.add_options()("help,h", "show this help and exit")(
-      "db", po::value(&db_path)->default_value(db_path), "results database")(
-      "snapshot", po::value(&snapshot_id)->required(), "snapshot id")(
-      "format", po::value(&format)->required(), "csv, extxyz or lammps")(
-      "output,o", po::value(&prefix), "output file prefix (default: snapshot_ID)");
+  ExportOptions o;
+  const po::options_description opts = o.options();
   po::variables_map vm;
   if (!parse_options(
           argc, argv, opts,
@@ -137,16 +129,18 @@ int export_command(int argc, char** argv) {
           "          OVITO's bond import\n\n",
           vm))
     return 0;
+  o.validate();
   using Writer = std::vector<std::string> (*)(const store::Snapshot&, const std::string&);
   const std::map<std::string, Writer> writers = {
       {"csv", write_csv}, {"extxyz", write_extxyz}, {"lammps", write_lammps}};
-  const auto writer = writers.find(format);
-  if (writer == writers.end()) usage_error("--format '{}': expected csv, extxyz or lammps", format);
-  if (prefix.empty()) prefix = fmt::format("snapshot_{}", snapshot_id);
+  const Writer writer = writers.at(o.format);
+  const std::string prefix = o.prefix.empty() ? fmt::format("snapshot_{}", o.snapshot) : o.prefix;
+  const std::string& db_path = o.db;
+  const std::int64_t snapshot_id = o.snapshot;
 
   store::Database db(db_path, store::OpenMode::ReadOnly);
   const store::Snapshot s = store::SnapshotStore(db).read(snapshot_id);
-  for (const std::string& path : writer->second(s, prefix)) fmt::print(stderr, "wrote {}\n", path);
+  for (const std::string& path : writer(s, prefix)) fmt::print(stderr, "wrote {}\n", path);
   return 0;
 }
 

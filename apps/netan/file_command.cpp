@@ -19,19 +19,8 @@ namespace po = boost::program_options;
 namespace gn::netan {
 
 int file_command(int argc, char** argv) {
-  std::string disks;
-  std::string contacts;
-  std::vector<double> periodic;
-  std::string fstar = "0:3:0.1";
-  po::options_description opts("netan file options");
-  opts.add_options()("help,h", "show this help and exit")("disks", po::value(&disks)->required(),
-                                                          "disks CSV: header with id,x,y,r")(
-      "contacts", po::value(&contacts)->required(),
-      "contacts CSV: header with i,j,fn[,ft]; j < 0 is a wall contact (not an edge)")(
-      "periodic", po::value(&periodic)->multitoken(),
-      "LX LY: periodic box sides (minimum-image edges, faces on the torus)")(
-      "fstar", po::value(&fstar)->default_value(fstar),
-      "force thresholds f*: START:STOP:STEP or a list a,b,c");
+  FileOptions o;
+  const po::options_description opts = o.options();
   po::variables_map vm;
   if (!parse_options(argc, argv, opts,
                      "Usage: netan file --disks D.csv --contacts C.csv [--periodic LX LY] "
@@ -39,19 +28,13 @@ int file_command(int argc, char** argv) {
                      "Analyses one packing and prints JSON (see docs/network.md).\n\n",
                      vm))
     return 0;
-
+  o.validate();
   std::optional<Vec2> box;
-  if (vm.count("periodic")) {
-    if (periodic.size() != 2) {
-      usage_error("--periodic takes two values LX LY, got {}", periodic.size());
-    }
-    if (!(periodic[0] > 0.0 && periodic[1] > 0.0)) {
-      usage_error("--periodic {} {}: box sides must be > 0", periodic[0], periodic[1]);
-    }
-    box = Vec2(periodic[0], periodic[1]);
-  }
+  if (const auto sides = o.periodic_box()) box = Vec2(sides->first, sides->second);
   network::AnalysisConfig config;
-  config.fstars = network::parse_fstar_spec(fstar);
+  config.fstars = network::parse_fstar_spec(o.fstar);
+  const std::string& disks = o.disks;
+  const std::string& contacts = o.contacts;
   const network::CsvPacking packing = network::read_packing_csv_files(disks, contacts, box);
   network::SnapshotAnalysis analysis(packing.packing, config);
   analysis.run();

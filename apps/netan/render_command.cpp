@@ -148,16 +148,8 @@ std::string render_svg(const store::Snapshot& s, std::optional<double> fstar) {
 }  // namespace
 
 int render_command(int argc, char** argv) {
-  std::string db_path = "results.db";
-  std::int64_t snapshot_id = 0;
-  double fstar = 0.0;
-  std::string output;
-  po::options_description opts("netan render options");
-  opts.add_options()("help,h", "show this help and exit")(
-      "db", po::value(&db_path)->default_value(db_path), "results database")(
-      "snapshot", po::value(&snapshot_id)->required(), "snapshot id")(
-      "fstar", po::value(&fstar), "also draw the force network F_n > f* <F_n>")(
-      "output,o", po::value(&output), "SVG file (default: snapshot_ID.svg)");
+  RenderOptions o;
+  const po::options_description opts = o.options();
   po::variables_map vm;
   if (!parse_options(
           argc, argv, opts,
@@ -166,13 +158,12 @@ int render_command(int argc, char** argv) {
           "proportional\nto F_n), polygons shaded by size, and with --fstar the force network.\n\n",
           vm))
     return 0;
-  std::optional<double> threshold;
-  if (vm.count("fstar")) {
-    if (!(fstar >= 0.0 && std::isfinite(fstar)))
-      usage_error("--fstar {}: must be a finite number >= 0", fstar);
-    threshold = fstar;
-  }
-  if (output.empty()) output = fmt::format("snapshot_{}.svg", snapshot_id);
+  o.validate();
+  const std::optional<double> threshold = o.fstar;
+  const std::string output =
+      o.output.empty() ? fmt::format("snapshot_{}.svg", o.snapshot) : o.output;
+  const std::string& db_path = o.db;
+  const std::int64_t snapshot_id = o.snapshot;
 
   store::Database db(db_path, store::OpenMode::ReadOnly);
   const store::Snapshot s = store::SnapshotStore(db).read(snapshot_id);

@@ -142,10 +142,9 @@ void print_table(const store::AnalysisRecord& analysis, const std::string& trans
              analysis.analysis_id, analysis.params, transient);
   for (const auto& [key, s] : states) {
     // A compress state is one snapshot, named by its phi; a tapsim state by its Gamma.
-    const std::string state = key.state_seq < 0
-                                  ? fmt::format("Gamma = {}", key.gamma)
-                                  : fmt::format("phi = {:.6g}  seq {}", s.values[0].front(),
-                                                key.state_seq);
+    const std::string state =
+        key.state_seq < 0 ? fmt::format("Gamma = {}", key.gamma)
+                          : fmt::format("phi = {:.6g}  seq {}", s.values[0].front(), key.state_seq);
     fmt::print("\nrun {} ({})  {}  n = {} (seq {}..{})\n", key.run_id, s.tool, state,
                s.values[0].size(), s.first_seq, s.last_seq);
     for (std::size_t q = 0; q < kQuantities.size(); ++q) {
@@ -159,18 +158,8 @@ void print_table(const store::AnalysisRecord& analysis, const std::string& trans
 }  // namespace
 
 int summary_command(int argc, char** argv) {
-  std::string db_path = "results.db";
-  std::int64_t analysis_id = 0;
-  Transient transient;
-  std::int64_t discard = 0;
-  po::options_description opts("netan summary options");
-  opts.add_options()("help,h", "show this help and exit")(
-      "db", po::value(&db_path)->default_value(db_path), "results database")(
-      "analysis", po::value(&analysis_id), "analysis id (default: the most recent)")(
-      "discard", po::value(&discard), "skip the first K taps of each run (the transient)")(
-      "discard-fraction", po::value(&transient.fraction)->default_value(transient.fraction),
-      "skip this fraction of each run's taps (ignored with --discard)")(
-      "csv", "CSV with a header instead of a table");
+  SummaryOptions o;
+  const po::options_description opts = o.options();
   po::variables_map vm;
   if (!parse_options(
           argc, argv, opts,
@@ -181,28 +170,27 @@ int summary_command(int argc, char** argv) {
           "the trace of Sigma. The deposit (seq 0) is never counted.\n\n",
           vm))
     return 0;
-  if (vm.count("discard") && !vm["discard-fraction"].defaulted())
-    usage_error("--discard and --discard-fraction exclude each other");
-  if (vm.count("discard")) {
-    if (discard < 0) usage_error("--discard {}: must be >= 0", discard);
-    transient.discard = discard;
-  }
-  if (!(transient.fraction >= 0.0 && transient.fraction < 1.0))
-    usage_error("--discard-fraction {}: must be in [0, 1)", transient.fraction);
+  o.validate();
+  Transient transient;
+  transient.discard = o.discard;
+  transient.fraction = o.discard_fraction.value_or(SummaryOptions::kDefaultDiscardFraction);
+  const std::string& db_path = o.db;
 
   store::Database db(db_path, store::OpenMode::ReadOnly);
   store::MetricStore metrics(db);
   std::optional<store::AnalysisRecord> analysis;
-  if (vm.count("analysis")) {
-    analysis = metrics.get_analysis(analysis_id);
-    if (!analysis) usage_error("database '{}' has no analysis {}", db_path, analysis_id);
+  if (o.analysis) {
+    analysis = metrics.get_analysis(*o.analysis);
+    if (!analysis)
+      usage_error("--analysis {}: database '{}' has no analysis {}", *o.analysis, db_path,
+                  *o.analysis);
   } else {
     const auto all = metrics.analyses();
     if (all.empty()) usage_error("database '{}' has no analyses: run netan analyze", db_path);
     analysis = all.back();
   }
   const auto states = collect_states(db, analysis->analysis_id, transient);
-  if (vm.count("csv")) {
+  if (o.csv) {
     print_csv(analysis->analysis_id, states);
   } else {
     print_table(*analysis,

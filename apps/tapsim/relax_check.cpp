@@ -70,7 +70,7 @@ int relax_check_main(int argc, char** argv) {
   po::notify(vm);
 
   // Read-write only so that an older schema is migrated; nothing is written.
-  gn::store::Database db(db_path, gn::store::OpenMode::ReadWrite);
+  gn::store::Database db(db_path, gn::store::OpenMode::Update);
   gn::store::RunStore runs(db);
   const auto run = runs.get(run_id);
   if (!run || run->tool != "tapsim") gn::usage_error("'{}' has no tapsim run {}", db_path, run_id);

@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 #include "gn/app/run_params.hpp"
 #include "gn/app/validate.hpp"
@@ -11,31 +13,73 @@
 
 namespace gn::tapsim {
 
+using app::require_memory;
+using app::require_non_negative;
+using app::require_positive;
+using app::require_steps;
+using app::require_within;
+
 void Config::validate() const {
   if (db.empty()) usage_error("--db must name a file");
-  if (n <= 0) usage_error("--n must be positive, got {}", n);
-  if (taps < 0) usage_error("--taps must be >= 0, got {}", taps);
-  if (!(tap.gamma >= 0.0) || !std::isfinite(tap.gamma))
-    usage_error("--gamma must be >= 0, got {}", tap.gamma);
-  if (!(radius > 0.0)) usage_error("--radius must be positive, got {}", radius);
+  require_within("--n", n, 1, std::numeric_limits<std::int32_t>::max(),
+                 "grains are indexed by 32-bit integers");
+  require_memory("--n", n, kBytesPerGrain, "grain");
+  require_within("--taps", taps, 0, std::numeric_limits<std::int64_t>::max());
+  require_within("--seed", seed, 0,
+                 static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()),
+                 "runs.seed is a 64-bit signed integer");
+  require_within("--radius", radius, 1e-3, 1e3);  // lengths are in grain diameters
   if (!(polydispersity >= 0.0 && polydispersity < 0.5))
     usage_error("--polydispersity must be in [0, 0.5), got {}", polydispersity);
   const double largest = 2.0 * radius * (1.0 + polydispersity);  // diameter
-  if (!(world.width > largest) || !std::isfinite(world.width))
+  require_within("--width", world.width, 0.0, app::kMaxLength);
+  if (!(world.width > largest))
     usage_error("--width {} is not wider than {} (diameter {})", world.width,
                 polydispersity > 0.0 ? "the largest grain" : "a grain", largest);
-  if (!(tap.nu > 0.0)) usage_error("--nu must be positive, got {}", tap.nu);
-  app::validate_contact(world.contact, world.dt, world.skin);
-  if (!(world.gravity > 0.0)) usage_error("--gravity must be positive, got {}", world.gravity);
-  if (equilibrium.check_every == 0) usage_error("--check-every must be positive");
-  if (!(equilibrium.v_tol > 0.0))
-    usage_error("--v-tol must be positive, got {}", equilibrium.v_tol);
-  if (!(equilibrium.max_relax > 0.0))
-    usage_error("--max-relax must be positive, got {}", equilibrium.max_relax);
+
+  const double r_min = radius * (1.0 - polydispersity), r_max = radius * (1.0 + polydispersity);
+  const auto mass = [](double r) { return dem::kUnitDensity * std::numbers::pi * r * r; };
+  const app::GrainScale grains{0.5 * mass(r_min), mass(r_max), r_min, r_max};
+  app::validate_contact(world.contact, world.dt, world.skin, grains);
+  require_positive("--gravity", world.gravity);
+  // A grain's own weight compresses its contact by m g / k_n: a soft-disk model needs it small.
+  if (!(grains.m_max * world.gravity / world.contact.kn <= 0.01 * r_min))
+    usage_error(
+        "--gravity {}: a grain's weight compresses a contact by m g / kn = {:.3g}, more "
+        "than 1% of the smallest radius {}",
+        world.gravity, grains.m_max * world.gravity / world.contact.kn, r_min);
+
+  require_non_negative("--gamma", tap.gamma);
+  require_positive("--nu", tap.nu);
+  const double duration = 0.5 / tap.nu;
+  require_steps(fmt::format("a tap (--nu {}: 1/(2 nu) = {:.3g})", tap.nu, duration), duration,
+                world.dt);
+  if (!(duration >= 20.0 * world.dt))
+    usage_error("--nu {}: the half-sine lasts {:.3g}, fewer than 20 steps of --dt {}", tap.nu,
+                duration, world.dt);
+  // The box's peak speed A 2 pi nu = Gamma g / (2 pi nu) drives the grains into the floor; the
+  // overlap of that impact, v sqrt(m / k_n), must stay below a radius or grains pass through.
+  const double v_peak = tap.gamma * world.gravity / (2.0 * std::numbers::pi * tap.nu);
+  const double impact = v_peak * std::sqrt(grains.m_max / world.contact.kn);
+  if (!(impact < r_min))
+    usage_error(
+        "--gamma {}: the box's peak speed {:.3g} gives impact overlaps v sqrt(m/kn) = "
+        "{:.3g}, not below the smallest radius {} (raise --nu or --kn, or lower --gamma)",
+        tap.gamma, v_peak, impact, r_min);
+
+  require_within("--check-every", equilibrium.check_every, 1,
+                 static_cast<std::uint64_t>(app::kMaxSteps));
+  require_within("--stable-steps", equilibrium.stable_steps, 0,
+                 static_cast<std::uint64_t>(app::kMaxSteps));
+  require_positive("--v-tol", equilibrium.v_tol, app::kMaxRestSpeed);
+  require_positive("--max-relax", equilibrium.max_relax);
+  require_steps(fmt::format("--max-relax {}", equilibrium.max_relax), equilibrium.max_relax,
+                world.dt);
   if (!(deposit_fraction > 0.0 && deposit_fraction < 0.6))
     usage_error("--deposit-fraction must be in (0, 0.6), got {}", deposit_fraction);
   if (init_run < 0) usage_error("--init-run must be a run id (> 0) or 0, got {}", init_run);
-  if (progress_every < 0.0) usage_error("--progress-every must be >= 0, got {}", progress_every);
+  if (resume) require_within("--resume", *resume, 1, std::numeric_limits<std::int64_t>::max());
+  require_within("--progress-every", progress_every, 0.0, app::kMaxProgressEvery);
 }
 
 namespace {

@@ -12,6 +12,10 @@
 
 namespace gn::tapsim {
 
+/// Memory per grain of a tapsim run, an upper estimate (measured: see validate()): the grain
+/// arrays, the Verlet list with its springs, the contacts and the snapshot rows.
+inline constexpr double kBytesPerGrain = 4096.0;
+
 struct Config {
   // Where and how (not part of the run's identity).
   std::string db = "results.db";       ///< results database

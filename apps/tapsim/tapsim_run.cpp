@@ -90,11 +90,58 @@ store::Snapshot initial_packing(const Config& config, store::RunStore& runs,
   return std::move(*last);
 }
 
+/// Makes and stores snapshot 0: the --init-run packing as stored (already in equilibrium, not
+/// relaxed again, this run's clock starting at 0), or a relaxed random deposit. Returns the
+/// world to tap.
+dem::World first_snapshot(const Config& config, std::int64_t run_id, store::SnapshotStore& snaps,
+                          dem::EquilibriumDetector& detector,
+                          std::optional<store::Snapshot> start) {
+  std::optional<dem::World> world;
+  store::Snapshot first;
+  if (start) {
+    world.emplace(world_from(config, *start, 0));
+    first = std::move(*start);
+    first.meta.run_id = run_id;
+    first.meta.seq = 0;
+    first.meta.gamma = 0.0;
+    first.meta.steps = 0;
+    first.meta.sim_time = 0.0;
+    first.meta.relax_time = 0.0;
+  } else {
+    dem::DepositParams dep;
+    dep.n = static_cast<int>(config.n);
+    dep.radius = config.radius;
+    dep.polydispersity = config.polydispersity;
+    dep.width = config.world.width;
+    dep.area_fraction = config.deposit_fraction;
+    dep.seed = config.seed;
+    world.emplace(config.world, dem::random_column(dep));
+    const dem::RelaxResult relax = dem::relax(*world, detector);
+    warn_if_capped(relax, 0, config.equilibrium.max_relax);
+    first = make_snapshot(*world, run_id, 0, 0.0, relax);
+  }
+  write_snapshot(snaps, first, config.taps == 0);
+  if (!config.quiet) {
+    if (start)
+      fmt::print(stderr, "start: phi = {:.4f}, the last snapshot of run {}\n", first.meta.phi,
+                 config.init_run);
+    else
+      fmt::print(stderr, "deposit: phi = {:.4f} after {:.1f} time units\n", first.meta.phi,
+                 first.meta.relax_time);
+  }
+  return std::move(*world);
+}
+
 }  // namespace
 
 int run(Config config) {
   config.validate();
-  store::Database db(config.db, store::OpenMode::ReadWrite);
+  // Only a command that may start a new run creates the database: --resume and --init-run
+  // name runs of an existing one.
+  std::optional<std::string> existing_for;
+  if (config.resume) existing_for = fmt::format("--resume {}", *config.resume);
+  if (config.init_run != 0) existing_for = fmt::format("--init-run {}", config.init_run);
+  store::Database db = app::open_run_database(config.db, existing_for);
   store::RunStore runs(db);
   store::SnapshotStore snaps(db);
 
@@ -106,12 +153,18 @@ int run(Config config) {
 
   std::optional<dem::World> world;
   std::int64_t seq = 0;
+  bool created = false;
   if (run_id != 0) {
-    runs.claim(run_id);
+    // Everything that may find the database damaged comes before the claim, the first write:
+    // a refused resume changes nothing.
+    db.require_intact();
     const auto last = snaps.last(run_id);
     if (last) {
       seq = last->meta.seq;
       world.emplace(world_from(config, *last, static_cast<std::uint64_t>(last->meta.steps)));
+    }
+    runs.claim(run_id);
+    if (last) {
       fmt::print("run {}: resuming after snapshot {} of {}\n", run_id, seq, config.taps);
     } else {
       fmt::print("run {}: resuming (no snapshot stored yet)\n", run_id);
@@ -119,6 +172,7 @@ int run(Config config) {
   } else {
     run_id = runs.create("tapsim", static_cast<std::int64_t>(config.seed),
                          std::string(code_version()), to_params(config));
+    created = true;
     fmt::print("run {}: Gamma = {}, {} taps, N = {}, {}\n", run_id, config.tap.gamma, config.taps,
                config.n,
                start ? fmt::format("from the last snapshot of run {}", config.init_run)
@@ -128,40 +182,9 @@ int run(Config config) {
 
   dem::EquilibriumDetector detector(config.equilibrium);
   if (!world) {
-    // Snapshot 0: the --init-run packing as stored (already in equilibrium, not relaxed again,
-    // this run's clock starting at 0), or a relaxed random deposit.
-    store::Snapshot first;
-    if (start) {
-      world.emplace(world_from(config, *start, 0));
-      first = std::move(*start);
-      first.meta.run_id = run_id;
-      first.meta.seq = 0;
-      first.meta.gamma = 0.0;
-      first.meta.steps = 0;
-      first.meta.sim_time = 0.0;
-      first.meta.relax_time = 0.0;
-    } else {
-      dem::DepositParams dep;
-      dep.n = static_cast<int>(config.n);
-      dep.radius = config.radius;
-      dep.polydispersity = config.polydispersity;
-      dep.width = config.world.width;
-      dep.area_fraction = config.deposit_fraction;
-      dep.seed = config.seed;
-      world.emplace(config.world, dem::random_column(dep));
-      const dem::RelaxResult relax = dem::relax(*world, detector);
-      warn_if_capped(relax, 0, config.equilibrium.max_relax);
-      first = make_snapshot(*world, run_id, 0, 0.0, relax);
-    }
-    write_snapshot(snaps, first, config.taps == 0);
-    if (!config.quiet) {
-      if (start)
-        fmt::print(stderr, "start: phi = {:.4f}, the last snapshot of run {}\n", first.meta.phi,
-                   config.init_run);
-      else
-        fmt::print(stderr, "deposit: phi = {:.4f} after {:.1f} time units\n", first.meta.phi,
-                   first.meta.relax_time);
-    }
+    world.emplace(app::remove_empty_run_on_failure(runs, run_id, created, [&] {
+      return first_snapshot(config, run_id, snaps, detector, std::move(start));
+    }));
   }
 
   app::Progress progress("taps", seq, config.taps, config.progress_every, config.quiet);

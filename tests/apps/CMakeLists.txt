@@ -10,3 +10,10 @@ gn_add_test(compress_cli_test SOURCES compress_cli_test.cpp LIBS gn::store fmt::
 target_compile_definitions(compress_cli_test PRIVATE GN_COMPRESS="$<TARGET_FILE:compress>"
   GN_NETAN="$<TARGET_FILE:netan>")
 add_dependencies(compress_cli_test compress netan)
+# The hardening classes (issue 15): bad numbers, strict parsing, when a database is written,
+# read-only archives, concurrent writers.
+gn_add_test(hardening_cli_test SOURCES bad_numbers_cli_test.cpp database_rule_cli_test.cpp
+  concurrency_cli_test.cpp LIBS gn::store fmt::fmt)
+target_compile_definitions(hardening_cli_test PRIVATE GN_TAPSIM="$<TARGET_FILE:tapsim>"
+  GN_COMPRESS="$<TARGET_FILE:compress>" GN_NETAN="$<TARGET_FILE:netan>")
+add_dependencies(hardening_cli_test tapsim compress netan)

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -22,7 +23,10 @@ struct ProcessResult {
 /// A child process running `argv`, stdout and stderr redirected to files.
 class Process {
  public:
-  Process(const std::vector<std::string>& argv, const std::string& log_prefix)
+  /// With `unprivileged`, a child started by root runs as nobody (uid/gid 65534), so that file
+  /// modes apply to it (root ignores them).
+  Process(const std::vector<std::string>& argv, const std::string& log_prefix,
+          bool unprivileged = false)
       : out_path_(log_prefix + ".out"), err_path_(log_prefix + ".err") {
     pid_ = fork();
     if (pid_ < 0) throw std::runtime_error("fork failed");
@@ -33,6 +37,7 @@ class Process {
       dup2(err, 2);
       const int devnull = open("/dev/null", O_RDONLY);
       dup2(devnull, 0);
+      if (unprivileged && geteuid() == 0 && (setgid(65534) != 0 || setuid(65534) != 0)) _exit(126);
       std::vector<char*> args;
       for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
       args.push_back(nullptr);
@@ -88,6 +93,18 @@ class Process {
 
 inline ProcessResult run_process(const std::vector<std::string>& argv, const std::string& log) {
   Process p(argv, log);
+  return p.wait();
+}
+
+/// Lines of a captured stream (a tool's error is exactly one).
+inline int count_lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
+
+/// run_process as an unprivileged user when run by root (see Process).
+inline ProcessResult run_process_as_unprivileged(const std::vector<std::string>& argv,
+                                                 const std::string& log) {
+  Process p(argv, log, true);
   return p.wait();
 }
 

@@ -77,7 +77,21 @@ TEST(CsvPacking, ErrorsNameFileAndLine) {
   EXPECT_EQ(error_of("id,x,y,r\n1,0,0,nan\n", "i,j,fn\n"),
             "d.csv:2: r 'nan' is not a finite number");
   EXPECT_EQ(error_of("id,x,y,r\n1.5,0,0,0.5\n", "i,j,fn\n"), "d.csv:2: id '1.5' is not an integer");
-  EXPECT_EQ(error_of("id,x,y,r\n1,0,0\n", "i,j,fn\n"), "d.csv:2: 3 fields, expected at least 4");
+  EXPECT_EQ(error_of("id,x,y,r\n1,0,0\n", "i,j,fn\n"),
+            "d.csv:2: 3 fields, but the header has 4 (a stray or missing column, or a decimal "
+            "comma?)");
+  // A stray column or a decimal comma would shift fn into ft: refused, not read.
+  EXPECT_EQ(error_of(kDisks, "i,j,fn,ft\n5,7,1,5,0.2\n"),
+            "c.csv:2: 5 fields, but the header has 4 (a stray or missing column, or a decimal "
+            "comma?)");
+  EXPECT_EQ(error_of(kDisks, "i,j,fn\n5,7,1,5\n"),
+            "c.csv:2: 4 fields, but the header has 3 (a stray or missing column, or a decimal "
+            "comma?)");
+  // Control bytes of a field are escaped and a long field is cut: one short line.
+  EXPECT_EQ(error_of("id,x,y,r\n1,0,\x1b[2J,0.5\n", "i,j,fn\n"),
+            "d.csv:2: y '\\x1b[2J' is not a finite number");
+  EXPECT_EQ(error_of("id,x,y,r\n1,0," + std::string(1000, 'z') + ",0.5\n", "i,j,fn\n"),
+            "d.csv:2: y '" + std::string(60, 'z') + "...' is not a finite number");
   EXPECT_EQ(error_of("id,x,y,r\n1,0,0,0.5\n1,1,0,0.5\n", "i,j,fn\n"),
             "d.csv:3: duplicate disk id 1");
   EXPECT_EQ(error_of("id,x,y,r\n1,0,0,0\n", "i,j,fn\n"), "d.csv:2: radius 0 of disk 1 must be > 0");

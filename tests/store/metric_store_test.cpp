@@ -101,10 +101,25 @@ TEST(MetricStore, AFailingBatchWritesNothing) {
   MetricStore store(db);
   const auto a = store.ensure_analysis("a", "v").analysis_id;
   store.write({sample_metrics(s1, a)});
-  // s0 is new, s1 a duplicate: the whole batch is rolled back.
-  EXPECT_THROW(store.write({sample_metrics(s0, a), sample_metrics(s1, a)}), RuntimeError);
+  // s0 is new, the second row names no snapshot (a foreign-key failure): the whole batch is
+  // rolled back.
+  EXPECT_THROW(store.write({sample_metrics(s0, a), sample_metrics(s1 + 100, a)}), RuntimeError);
   EXPECT_FALSE(store.read(s0, a).has_value());
   EXPECT_EQ(store.pending_snapshots(a, std::nullopt), (std::vector<std::int64_t>{s0}));
+}
+
+TEST(MetricStore, ASnapshotStoredByAnotherWriterIsSkipped) {
+  TempDir dir;
+  Database db(dir.file("r.db"), OpenMode::ReadWrite);
+  const auto run = RunStore(db).create("tapsim", 1, "test", {});
+  const auto s0 = add_snapshot(db, run, 0), s1 = add_snapshot(db, run, 1);
+  MetricStore store(db);
+  const auto a = store.ensure_analysis("a", "v").analysis_id;
+  EXPECT_EQ(store.write({sample_metrics(s1, a)}), 1u);
+  // As when two `netan analyze` with the same parameters overlap: s1 is already stored.
+  EXPECT_EQ(store.write({sample_metrics(s0, a), sample_metrics(s1, a)}), 1u);
+  EXPECT_TRUE(store.read(s0, a).has_value());
+  EXPECT_TRUE(store.pending_snapshots(a, std::nullopt).empty());
 }
 
 std::int64_t count(Database& db, const char* table) {

@@ -3,8 +3,10 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <vector>
 
 #include "gn/core/error.hpp"
 #include "gn/core/version.hpp"
@@ -13,24 +15,54 @@ namespace gn::app {
 
 namespace po = boost::program_options;
 
+void store_argv(int argc, char** argv, const po::options_description& options,
+                po::variables_map& vm) {
+  // Positional words land in a hidden option so that they can be named in the message.
+  constexpr const char* kStray = "gn-positional-word";
+  po::options_description all;
+  all.add(options).add_options()(kStray, po::value<std::vector<std::string>>());
+  po::positional_options_description positional;
+  positional.add(kStray, -1);
+  po::parsed_options parsed =
+      po::command_line_parser(argc, argv).options(all).positional(positional).run();
+  for (const po::option& o : parsed.options) {
+    if (o.string_key == kStray && !o.value.empty())
+      usage_error("unexpected word {} (every value follows its option, e.g. --gamma 4)",
+                  gn::quoted(o.value.front()));
+  }
+  po::store(parsed, vm);  // while `all`, which `parsed` points to, lives
+}
+
+po::parsed_options parse_config(const std::string& file, const po::options_description& options) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    usage_error("--config {}: {}", gn::quoted(file),
+                std::filesystem::exists(file, ec) ? "not a regular file" : "no such file");
+  std::ifstream in(file);
+  if (!in) usage_error("cannot read config file {}", gn::quoted(file));
+  po::parsed_options parsed = po::parse_config_file(in, options);
+  if (in.bad()) usage_error("cannot read config file {}", gn::quoted(file));
+  return parsed;
+}
+
 bool parse_command_line(int argc, char** argv, const ToolText& tool, SharedOptions shared,
-                        const po::options_description& extra,
-                        const po::options_description& params, po::variables_map& vm) {
-  std::int64_t resume = 0;
+                        const po::options_description& extra, const po::options_description& params,
+                        po::variables_map& vm) {
   po::options_description general(fmt::format("{} options", tool.name));
-  general.add_options()("help,h", "show this help and exit")("version",
-                                                            "show the version and exit")(
-      "db", po::value(&shared.db)->default_value(shared.db), "results database (SQLite)")(
+  general.add_options()("help,h", "show this help and exit")(
+      "version", "show the version and exit")("db", po::value(&shared.db)->default_value(shared.db),
+                                              "results database (SQLite)")(
       "config", po::value<std::string>(), "read options from FILE (name = value lines)")(
-      "resume", po::value(&resume), "resume the unfinished run RUN_ID with its stored parameters")(
-      "progress-every", po::value(&shared.progress_every)->default_value(shared.progress_every),
+      "resume", strict_value("resume", shared.resume),
+      "resume the unfinished run RUN_ID with its stored parameters")(
+      "progress-every", strict_default("progress-every", shared.progress_every),
       "seconds between progress lines on stderr")("quiet,q", po::bool_switch(&shared.quiet),
                                                   "no progress lines");
   for (const auto& option : extra.options()) general.add(option);
   po::options_description all;
   all.add(general).add(params);
 
-  po::store(po::parse_command_line(argc, argv, all), vm);
+  store_argv(argc, argv, all, vm);
   if (vm.count("help")) {
     fmt::print("{}\n", tool.usage);
     std::cout << all << '\n';
@@ -41,13 +73,9 @@ bool parse_command_line(int argc, char** argv, const ToolText& tool, SharedOptio
     return false;
   }
   if (vm.count("config")) {
-    const auto file = vm["config"].as<std::string>();
-    std::ifstream in(file);
-    if (!in) usage_error("cannot read config file '{}'", file);
-    po::store(po::parse_config_file(in, all), vm);
+    po::store(parse_config(vm["config"].as<std::string>(), all), vm);
   }
   po::notify(vm);
-  if (vm.count("resume")) shared.resume = resume;
   return true;
 }
 

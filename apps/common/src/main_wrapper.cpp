@@ -14,13 +14,13 @@ int run_main(const char* tool, const std::function<int()>& body) {
   try {
     return body();
   } catch (const UsageError& e) {
-    fmt::print(stderr, "{}: error: {}\n", tool, e.what());
+    fmt::print(stderr, "{}: error: {}\n", tool, one_line(e.what()));
     return kExitUsage;
   } catch (const boost::program_options::error& e) {
-    fmt::print(stderr, "{}: error: {} (see {} --help)\n", tool, e.what(), tool);
+    fmt::print(stderr, "{}: error: {} (see {} --help)\n", tool, one_line(e.what()), tool);
     return kExitUsage;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "{}: error: {}\n", tool, e.what());
+    fmt::print(stderr, "{}: error: {}\n", tool, one_line(e.what()));
     return kExitFailure;
   }
 }

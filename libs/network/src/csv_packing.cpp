@@ -47,7 +47,7 @@ class CsvTable {
     for (std::size_t k = 0; k < header_.size(); ++k) {
       if (header_[k] == col) return static_cast<int>(k);
     }
-    if (required) usage_error("{}:1: missing column '{}' in header", name_, col);
+    if (required) usage_error("{}:1: missing column {} in header", name_, gn::quoted(col));
     return -1;
   }
 
@@ -56,6 +56,13 @@ class CsvTable {
       ++line_no_;
       if (trim(line_).empty()) continue;
       split_fields(line_, fields_);
+      // Exactly the header's fields: a stray column or a decimal comma ("1,5") would otherwise
+      // shift every later value into the wrong column unnoticed.
+      if (!header_.empty() && fields_.size() != header_.size())
+        usage_error(
+            "{}:{}: {} fields, but the header has {} (a stray or missing column, or a "
+            "decimal comma?)",
+            name_, line_no_, fields_.size(), header_.size());
       return true;
     }
     if (in_.bad()) usage_error("{}: read error after line {}", name_, line_no_);
@@ -75,7 +82,7 @@ class CsvTable {
     double v = 0.0;
     const auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
     if (ec != std::errc() || ptr != f.data() + f.size() || !std::isfinite(v)) {
-      usage_error("{}:{}: {} '{}' is not a finite number", name_, line_no_, what, f);
+      usage_error("{}:{}: {} {} is not a finite number", name_, line_no_, what, gn::quoted(f));
     }
     return v;
   }
@@ -85,7 +92,7 @@ class CsvTable {
     std::int64_t v = 0;
     const auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
     if (ec != std::errc() || ptr != f.data() + f.size()) {
-      usage_error("{}:{}: {} '{}' is not an integer", name_, line_no_, what, f);
+      usage_error("{}:{}: {} {} is not an integer", name_, line_no_, what, gn::quoted(f));
     }
     return v;
   }

@@ -138,7 +138,14 @@ double mean_normal_force(const Graph& graph) {
   if (graph.n_edges() == 0) return 0.0;
   double sum = 0.0;
   for (const Edge& e : graph.edges()) sum += e.fn;
-  return sum / graph.n_edges();
+  if (std::isfinite(sum)) return sum / graph.n_edges();
+  // Forces near the double range (F_n ~ 1e308): the sum overflows though the mean does not.
+  // Summing F_n / n instead keeps every partial sum below the largest F_n (kept as the first
+  // way otherwise: the same bits as before for every ordinary packing).
+  const double n = graph.n_edges();
+  double mean = 0.0;
+  for (const Edge& e : graph.edges()) mean += e.fn / n;
+  return mean;
 }
 
 ForceNetworkRow analyze_force_network(const Graph& graph, double fstar, double mean_fn) {

@@ -2,7 +2,10 @@
 #include "gn/store/database.hpp"
 
 #include <sqlite3.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 
 #include "gn/core/error.hpp"
@@ -15,21 +18,72 @@ constexpr int kBusyTimeoutMs = 120000;
 
 }  // namespace
 
-Database::Database(const std::string& path, OpenMode mode) : path_(path) {
-  if (mode == OpenMode::ReadOnly && !std::filesystem::exists(path))
-    usage_error("database '{}' does not exist", path);
-  if (std::filesystem::is_directory(path)) usage_error("database '{}' is a directory", path);
-  const int flags = mode == OpenMode::ReadOnly ? SQLITE_OPEN_READONLY
-                                               : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
-  const int rc = sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr);
-  if (rc != SQLITE_OK) {
-    const std::string msg = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
-    sqlite3_close(db_);
-    db_ = nullptr;
-    usage_error("cannot open database '{}': {}", path, msg);
+namespace {
+
+/// A path as an SQLite URI ("file:" + the path with '%', '?' and '#' escaped).
+std::string uri_of(const std::string& path) {
+  std::string out = "file:";
+  for (const char c : path) {
+    if (c == '%' || c == '?' || c == '#') {
+      out += fmt::format("%{:02X}", static_cast<unsigned char>(c));
+    } else {
+      out += c;
+    }
   }
-  sqlite3_extended_result_codes(db_, 1);
-  sqlite3_busy_timeout(db_, kBusyTimeoutMs);
+  return out;
+}
+
+/// True when this process may write the file and create files beside it (the -wal, -shm).
+bool writable_in_place(const std::string& path) {
+  const std::filesystem::path p(path);
+  const std::string dir = p.has_parent_path() ? p.parent_path().string() : std::string(".");
+  return access(path.c_str(), W_OK) == 0 && access(dir.c_str(), W_OK) == 0;
+}
+
+void remove_with_side_files(const std::string& path) {
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) ::unlink((path + suffix).c_str());
+}
+
+}  // namespace
+
+Database::Database(const std::string& path, OpenMode mode) : path_(path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) usage_error("database '{}' is a directory", path);
+  if (!std::filesystem::exists(path, ec)) {
+    if (mode != OpenMode::ReadWrite) usage_error("database '{}' does not exist", path);
+    // Build the schema in a temporary file and link it into place: link() fails if another
+    // process got there first, whose complete database is then used. Where hard links are not
+    // supported the file is created in place (the transaction below still serialises that).
+    const std::string fresh = fmt::format("{}.new-{}", path, getpid());
+    remove_with_side_files(fresh);  // left by a killed process that had this pid
+    try {
+      Database made(NewFile{}, fresh);
+    } catch (...) {
+      remove_with_side_files(fresh);
+      throw;
+    }
+    const int linked = ::link(fresh.c_str(), path.c_str());
+    const int link_errno = errno;
+    remove_with_side_files(fresh);
+    if (linked != 0 && link_errno != EEXIST && link_errno != EPERM && link_errno != ENOTSUP &&
+        link_errno != EXDEV)
+      usage_error("cannot create database '{}': {}", path, std::strerror(link_errno));
+  }
+  int flags = mode == OpenMode::ReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE;
+  if (mode == OpenMode::ReadWrite) flags |= SQLITE_OPEN_CREATE;  // only if the link failed
+  std::string name = path;
+  if (mode == OpenMode::ReadOnly && !writable_in_place(path)) {
+    // A read-only archive: nobody can be writing it, so read it as immutable (no locks, no
+    // -shm). Changes still in a -wal beside it would be invisible: refuse rather than mislead.
+    if (std::filesystem::file_size(path + "-wal", ec) > 0 && !ec)
+      runtime_error(
+          "database '{}' is read-only but its '{}-wal' holds changes not yet merged into it; "
+          "open it once where it is writable, or copy both files",
+          path, path);
+    name = uri_of(path) + "?immutable=1";
+    flags |= SQLITE_OPEN_URI;
+  }
+  open(flags, name);
   try {
     open_checked(mode);
   } catch (...) {
@@ -37,6 +91,29 @@ Database::Database(const std::string& path, OpenMode mode) : path_(path) {
     db_ = nullptr;
     throw;
   }
+}
+
+Database::Database(NewFile, const std::string& path) : path_(path) {
+  open(SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, path);
+  try {
+    open_checked(OpenMode::ReadWrite);
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+void Database::open(int flags, const std::string& name) {
+  const int rc = sqlite3_open_v2(name.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr);
+  if (rc != SQLITE_OK) {
+    const std::string msg = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
+    sqlite3_close(db_);
+    db_ = nullptr;
+    usage_error("cannot open database '{}': {}", path_, msg);
+  }
+  sqlite3_extended_result_codes(db_, 1);
+  sqlite3_busy_timeout(db_, kBusyTimeoutMs);
 }
 
 Database::~Database() {
@@ -68,6 +145,27 @@ int Database::schema_version() const {
 std::int64_t Database::last_insert_rowid() const { return sqlite3_last_insert_rowid(db_); }
 
 std::int64_t Database::changes() const { return sqlite3_changes64(db_); }
+
+void Database::unstamped_schema(std::int64_t objects) {
+  // Guess the version from the newest migration whose first table exists.
+  std::int64_t guess = 0;
+  for (std::size_t k = 0; k < detail::migrations().size(); ++k) {
+    const std::string_view sql = detail::migrations()[k];
+    const auto at = sql.find("CREATE TABLE ");
+    if (at == std::string_view::npos) continue;
+    const auto name_begin = at + std::string_view("CREATE TABLE ").size();
+    const std::string table(
+        sql.substr(name_begin, sql.find_first_of(" (", name_begin) - name_begin));
+    Statement st(*this, "SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name = ?");
+    st.bind(1, std::string_view(table));
+    if (st.step() && st.column_int(0) > 0) guess = static_cast<std::int64_t>(k) + 1;
+  }
+  usage_error(
+      "database '{}' has {} schema objects but user_version 0, so its schema version is unknown "
+      "and it cannot be migrated; its tables match version {}: if it is, set it with sqlite3 "
+      "'{}' 'PRAGMA user_version = {}'",
+      path_, objects, guess, path_, guess);
+}
 
 void Database::open_checked(OpenMode mode) {
   // Read-only probes first: nothing below may write to a file that turns out not to be ours.
@@ -102,12 +200,15 @@ void Database::open_checked(OpenMode mode) {
         "database '{}' has schema version {}, newer than this build supports ({}); "
         "use a newer granular-networks",
         path_, version, latest);
+  if (!ours && mode != OpenMode::ReadWrite)
+    usage_error("database '{}' is empty (no results schema): tapsim or compress create one", path_);
+  if (ours && version == 0 && objects > 0) unstamped_schema(objects);
   if (mode == OpenMode::ReadOnly) {
-    if (!ours) usage_error("database '{}' is empty", path_);
     if (version < latest)
       usage_error(
-          "database '{}' has the older schema version {}; open it once read-write to migrate",
-          path_, version);
+          "database '{}' has the older schema version {}; a command that writes to it (netan "
+          "analyze, or tapsim/compress --resume) migrates it to version {} first",
+          path_, version, latest);
     exec("PRAGMA foreign_keys = ON");
     return;
   }
@@ -131,6 +232,19 @@ void Database::open_checked(OpenMode mode) {
   exec(fmt::format("PRAGMA application_id = {}", kApplicationId));
   exec(fmt::format("PRAGMA user_version = {}", latest));
   tx.commit();
+}
+
+void Database::require_intact() {
+  Statement st(*this, "PRAGMA quick_check(1)");
+  std::string first;
+  try {
+    if (st.step()) first = st.column_text(0);
+  } catch (const RuntimeError& e) {
+    usage_error("database '{}' is damaged ({}); nothing was written", path_, e.what());
+  }
+  if (first != "ok")
+    usage_error("database '{}' is damaged (quick_check: {}); nothing was written", path_,
+                gn::quoted(first, 120));
 }
 
 Statement::Statement(Database& db, std::string_view sql) : db_(db) {

@@ -65,7 +65,7 @@ std::vector<std::int64_t> MetricStore::pending_snapshots(std::int64_t analysis_i
   return out;
 }
 
-void MetricStore::write(const std::vector<SnapshotMetrics>& batch) {
+std::size_t MetricStore::write(const std::vector<SnapshotMetrics>& batch) {
   Transaction tx(db_);
   Statement net(db_,
                 "INSERT INTO network_metrics (snapshot_id, analysis_id, n_nodes, n_edges,"
@@ -82,7 +82,17 @@ void MetricStore::write(const std::vector<SnapshotMetrics>& batch) {
   Statement hist(db_,
                  "INSERT INTO force_histograms (snapshot_id, analysis_id, bin, lo, hi, count,"
                  " density) VALUES (?, ?, ?, ?, ?, ?, ?)");
+  // Another process analysing with the same parameters may have stored some of the batch
+  // first: each snapshot's rows are all or nothing, so a stored one is skipped (its rows are
+  // the same, the analysis being deterministic), not a UNIQUE failure.
+  Statement stored(db_, "SELECT 1 FROM network_metrics WHERE snapshot_id = ? AND analysis_id = ?");
+  std::size_t written = 0;
   for (const SnapshotMetrics& s : batch) {
+    stored.bind(1, s.snapshot_id).bind(2, s.analysis_id);
+    const bool skip = stored.step();
+    stored.reset();
+    if (skip) continue;
+    ++written;
     const NetworkMetricsRow& m = s.network;
     net.bind(1, s.snapshot_id).bind(2, s.analysis_id).bind(3, m.n_nodes).bind(4, m.n_edges);
     net.bind(5, m.mean_degree).bind(6, m.n_components).bind(7, m.giant_size);
@@ -108,6 +118,7 @@ void MetricStore::write(const std::vector<SnapshotMetrics>& batch) {
     }
   }
   tx.commit();
+  return written;
 }
 
 std::optional<SnapshotMetrics> MetricStore::read(std::int64_t snapshot_id,

@@ -85,6 +85,13 @@ bool process_alive(std::int64_t pid) {
 std::int64_t RunStore::create(const std::string& tool, std::int64_t seed,
                               const std::string& code_version, const Params& params) {
   Transaction tx(db_);
+  // Under the write lock: a twin command that chose "new run" at the same moment finds this
+  // one (or this one finds the twin's) instead of both starting the same run.
+  if (const auto twin = find(tool, params))
+    runtime_error(
+        "run {} with the same parameters was started meanwhile (process {} on {}, "
+        "status '{}'); not starting it twice",
+        twin->run_id, twin->pid, twin->host, twin->status);
   Statement ins(db_,
                 "INSERT INTO runs (tool, uuid, seed, code_version, created_at, status, params_key,"
                 " host, pid) VALUES (?, ?, ?, ?, ?, 'running', ?, ?, ?)");
@@ -136,6 +143,23 @@ void RunStore::claim(std::int64_t run_id) {
   up.bind(1, host_name()).bind(2, static_cast<std::int64_t>(getpid())).bind(3, run_id);
   up.run();
   tx.commit();
+}
+
+bool RunStore::remove_if_empty(std::int64_t run_id) {
+  Transaction tx(db_);
+  Statement used(db_,
+                 "SELECT EXISTS (SELECT 1 FROM snapshots WHERE run_id = ?1) OR EXISTS (SELECT 1"
+                 " FROM jamming_probes WHERE run_id = ?1)");
+  used.bind(1, run_id);
+  if (!used.step() || used.column_int(0) != 0) return false;
+  Statement params(db_, "DELETE FROM run_params WHERE run_id = ?");
+  params.bind(1, run_id);
+  params.run();
+  Statement run(db_, "DELETE FROM runs WHERE run_id = ?");
+  run.bind(1, run_id);
+  run.run();
+  tx.commit();
+  return true;
 }
 
 void RunStore::mark_finished(std::int64_t run_id) {

@@ -91,7 +91,9 @@ Snapshot SnapshotStore::read(std::int64_t snapshot_id) {
   {
     Statement st(db_, fmt::format("SELECT {} FROM snapshots WHERE snapshot_id = ?", kMetaColumns));
     st.bind(1, snapshot_id);
-    if (!st.step()) usage_error("database '{}' has no snapshot {}", db_.path(), snapshot_id);
+    if (!st.step())
+      usage_error("--snapshot {}: database '{}' has no snapshot {}", snapshot_id, db_.path(),
+                  snapshot_id);
     s.meta = read_meta(st);
   }
   {

@@ -6,8 +6,58 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <type_traits>
+
+#include "gn/app/run_params.hpp"
+#include "gn/core/error.hpp"
 
 namespace gn::app {
+
+namespace detail {
+template <typename T>
+struct Optional : std::false_type {};
+template <typename T>
+struct Optional<std::optional<T>> : std::true_type {
+  using type = T;
+};
+}  // namespace detail
+
+/// The one way an option's word becomes a value: read as text, then parsed whole by
+/// parse_text into `target` (a number, a string, or an optional of either), so that
+/// `--seed -1` or `--n 4294967360x` is refused instead of wrapped or cut short. Throws
+/// UsageError "--NAME 'WORD' is not ..." (exit 2) when notified with a bad word.
+template <typename T>
+boost::program_options::typed_value<std::string>* strict_value(const char* name, T& target) {
+  return boost::program_options::value<std::string>()->notifier(
+      [name, &target](const std::string& word) {
+        std::string why;
+        if constexpr (detail::Optional<T>::value) {
+          typename detail::Optional<T>::type value{};
+          why = parse_text(word, value);
+          if (why.empty()) target = value;
+        } else {
+          why = parse_text(word, target);
+        }
+        if (!why.empty()) usage_error("--{} {} is {}", name, gn::quoted(word), why);
+      });
+}
+
+/// strict_value with the current value of `target` as the default (shown by --help).
+template <typename T>
+boost::program_options::typed_value<std::string>* strict_default(const char* name, T& target) {
+  return strict_value(name, target)->default_value(param_text(target));
+}
+
+/// Parses argv against `options` into `vm`. Words that belong to no option are refused
+/// (UsageError naming the first), not dropped: `tapsim --gamma 4 8` must not quietly run
+/// Gamma = 4.
+void store_argv(int argc, char** argv, const boost::program_options::options_description& options,
+                boost::program_options::variables_map& vm);
+
+/// Parses the --config FILE (a regular file of name = value lines) against `options`;
+/// UsageError if it is missing, unreadable or a directory.
+boost::program_options::parsed_options parse_config(
+    const std::string& file, const boost::program_options::options_description& options);
 
 /// What --help and --version print.
 struct ToolText {
@@ -30,7 +80,7 @@ boost::program_options::options_description run_param_options(const char* captio
                                                                Config& config, Visit visit) {
   boost::program_options::options_description params(caption);
   visit(config, [&](const char* name, auto& value, const char* help) {
-    params.add_options()(name, boost::program_options::value(&value)->default_value(value), help);
+    params.add_options()(name, strict_default(name, value), help);
   });
   return params;
 }

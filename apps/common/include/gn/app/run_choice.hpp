@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -12,6 +13,16 @@
 #include "gn/store/run_store.hpp"
 
 namespace gn::app {
+
+/// The database of a simulation tool, opened by the one rule: created only when the command
+/// may start a new run; `existing_for` (e.g. "--resume 2") names why an existing one is needed,
+/// and the refusal when there is none (nothing is created).
+inline store::Database open_run_database(const std::string& path,
+                                         const std::optional<std::string>& existing_for) {
+  if (existing_for && !std::filesystem::exists(path))
+    usage_error("{}: database '{}' does not exist", *existing_for, path);
+  return store::Database(path, existing_for ? store::OpenMode::Update : store::OpenMode::ReadWrite);
+}
 
 /// With --resume ID: that run of `tool`, whose stored parameters replace the run parameters of
 /// `config` (then validated again). Otherwise: the run of `tool` with the parameters of
@@ -24,7 +35,8 @@ std::optional<std::int64_t> choose_run(store::RunStore& runs, const std::string&
   if (config.resume) {
     const auto found = runs.get(*config.resume);
     if (!found || found->tool != tool)
-      usage_error("database '{}' has no {} run {}", config.db, tool, *config.resume);
+      usage_error("--resume {}: database '{}' has no {} run {}", *config.resume, config.db, tool,
+                  *config.resume);
     if (found->status == "finished") {
       fmt::print("run {} is already finished; nothing to do\n", found->run_id);
       return std::nullopt;
@@ -40,6 +52,25 @@ std::optional<std::int64_t> choose_run(store::RunStore& runs, const std::string&
     return std::nullopt;
   }
   return found ? found->run_id : 0;
+}
+
+/// Calls body() and returns its result. If it throws and this command `created` the run, the
+/// run is deleted when nothing of it got stored (the database permitting), then the error goes
+/// on: a command that fails before its first write leaves no empty 'running' run behind.
+template <typename Body>
+auto remove_empty_run_on_failure(store::RunStore& runs, std::int64_t run_id, bool created,
+                                 Body&& body) {
+  try {
+    return body();
+  } catch (...) {
+    if (created) {
+      try {
+        runs.remove_if_empty(run_id);
+      } catch (...) {  // e.g. a full disk: the first error is the one to report
+      }
+    }
+    throw;
+  }
 }
 
 }  // namespace gn::app

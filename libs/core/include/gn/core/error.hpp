@@ -3,8 +3,10 @@
 
 #include <fmt/format.h>
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace gn {
 
@@ -32,6 +34,15 @@ template <typename... Args>
 [[noreturn]] void runtime_error(fmt::format_string<Args...> f, Args&&... args) {
   throw RuntimeError(fmt::format(f, std::forward<Args>(args)...));
 }
+
+/// A value from the user or a file, as a message shows it: in single quotes, control bytes,
+/// quotes and backslashes escaped as \xNN, cut after `max` characters with "...".
+/// Messages echo untrusted text only through this, so one error stays one short line.
+std::string quoted(std::string_view text, std::size_t max = 60);
+
+/// A whole message made fit for one line on stderr: control bytes escaped as \xNN, cut after
+/// `max` bytes with "...". The tools' last line of defence (run_main), whatever threw.
+std::string one_line(std::string_view message, std::size_t max = 400);
 
 namespace detail {
 [[noreturn]] void assert_failed(const char* expr, const char* file, int line);

@@ -23,10 +23,12 @@ struct CsvPacking {
 /// Disks: header naming at least `id,x,y,r` (any order, extra columns ignored), one disk per
 /// line, ids distinct integers >= 0. Contacts: header naming at least `i,j,fn`, optionally `ft`;
 /// i and j are disk ids, a negative j is a wall contact (kept in the packing, never an edge).
-/// Blank lines are skipped; fields are trimmed; no quoting. Duplicate contacts are merged by
+/// Every line has exactly the header's number of fields (so a stray column or a decimal comma
+/// "1,5" is an error, not a shifted value). Blank lines are skipped; fields are trimmed; no
+/// quoting. Duplicate contacts are merged by
 /// canonicalize_contacts() (largest F_n kept, not summed).
-/// Throws gn::UsageError "NAME:LINE: ..." on a missing column, a short line, a non-numeric or
-/// non-finite value, an unknown or duplicate disk id, a self-contact or F_n < 0.
+/// Throws gn::UsageError "NAME:LINE: ..." on a missing column, a short or long line, a non-numeric
+/// or non-finite value, an unknown or duplicate disk id, a self-contact or F_n < 0.
 CsvPacking read_packing_csv(std::istream& disks, std::string_view disks_name,
                             std::istream& contacts, std::string_view contacts_name,
                             std::optional<Vec2> periodic_box = std::nullopt);

@@ -14,9 +14,23 @@ namespace gn::store {
 /// PRAGMA application_id of our databases ("GNET").
 inline constexpr std::int32_t kApplicationId = 0x474E4554;
 
+/// When a database may be created or written (the one rule every tool follows): only a command
+/// that is about to store a new run creates a file (ReadWrite); every other writer needs an
+/// existing results database (Update); readers never write (ReadOnly). A refused command
+/// therefore creates and changes nothing.
 enum class OpenMode {
-  ReadWrite,  ///< create the file and the schema if missing, migrate an older schema
-  ReadOnly,   ///< the file must exist and hold our schema
+  /// Create the file if missing, atomically: the schema is written to a temporary file beside
+  /// it that is then linked into place, so concurrent creators never see a half-made database
+  /// (and never 'database is locked'). An existing empty file gets the schema; an older schema
+  /// is migrated.
+  ReadWrite,
+  /// The file must exist and hold our schema (an older one is migrated); an empty or missing
+  /// file is refused (UsageError) and not created.
+  Update,
+  /// The file must exist and hold our current schema. Nothing is written; when the file or
+  /// its directory is not writable (a read-only archive) it is opened immutable, so no -wal or
+  /// -shm side file is needed.
+  ReadOnly,
 };
 
 /// An open results database. Opening checks, before writing anything, that the file is an
@@ -42,8 +56,20 @@ class Database {
   /// Throws RuntimeError naming the database and `what` if rc is an error code.
   void check(int rc, std::string_view what) const;
 
+  /// PRAGMA quick_check (every page and record readable and well formed; not the index
+  /// cross-check of integrity_check, which costs a sort per index). Throws UsageError naming
+  /// the first problem: call it before writing into a database that may have been damaged.
+  void require_intact();
+
  private:
+  struct NewFile {};
+  /// Opens `path` creating it (the temporary file of an atomic creation).
+  Database(NewFile, const std::string& path);
+  void open(int flags, const std::string& name);
   void open_checked(OpenMode mode);
+  /// Refuses (UsageError) a file of ours with tables but user_version 0, naming the version
+  /// its tables match.
+  [[noreturn]] void unstamped_schema(std::int64_t objects);
   sqlite3* db_ = nullptr;
   std::string path_;
 };

@@ -91,8 +91,10 @@ class MetricStore {
                                                             std::optional<std::int64_t> run_id);
 
   /// Writes the metrics of several snapshots in one transaction: a crash leaves every snapshot
-  /// either fully analysed or not at all. Rows already present are an error (RuntimeError).
-  void write(const std::vector<SnapshotMetrics>& batch);
+  /// either fully analysed or not at all. A snapshot that already has this analysis (stored by
+  /// a concurrent `netan analyze` with the same parameters) is skipped. Returns the number of
+  /// snapshots written.
+  std::size_t write(const std::vector<SnapshotMetrics>& batch);
   /// The stored metrics of one snapshot under one analysis, if analysed.
   [[nodiscard]] std::optional<SnapshotMetrics> read(std::int64_t snapshot_id,
                                                     std::int64_t analysis_id);

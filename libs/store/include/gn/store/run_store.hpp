@@ -36,7 +36,9 @@ class RunStore {
  public:
   explicit RunStore(Database& db) : db_(db) {}
 
-  /// Inserts a new run with status 'running', owned by this process. Returns its id.
+  /// Inserts a new run with status 'running', owned by this process. Returns its id. Throws
+  /// RuntimeError if a run of `tool` with these parameters exists by then (checked under the
+  /// write lock: two identical commands started together must not both start it).
   std::int64_t create(const std::string& tool, std::int64_t seed, const std::string& code_version,
                       const Params& params);
   /// The most recent run of `tool` with exactly these parameters, if any.
@@ -47,6 +49,9 @@ class RunStore {
   /// another live process on this host still owns it.
   void claim(std::int64_t run_id);
   void mark_finished(std::int64_t run_id);
+  /// Deletes a run with no snapshots and no jamming probes (one whose first write failed), so
+  /// that a failed command leaves no empty 'running' run. Returns whether it was deleted.
+  bool remove_if_empty(std::int64_t run_id);
 
  private:
   Database& db_;
