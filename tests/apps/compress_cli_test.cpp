@@ -8,10 +8,12 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <thread>
 
 #include "db_dump.hpp"
 #include "gn/store/database.hpp"
+#include "gn/store/snapshot_store.hpp"
 #include "process.hpp"
 #include "temp_dir.hpp"
 
@@ -49,6 +51,21 @@ std::int64_t query_int(store::Database& db, const std::string& sql) {
   store::Statement st(db, sql);
   EXPECT_TRUE(st.step()) << sql;
   return st.column_int(0);
+}
+
+/// P = Tr(sigma) / 2 of a stored periodic snapshot from its rows alone: sigma_ab =
+/// (1/A) sum_c l_a F_b with l = r_i - r_j (minimum image) and F = fn n + ft t the force on i,
+/// n = l / |l|, t perpendicular to n; so Tr(sigma) = (1/A) sum_c fn |l|.
+double pressure_from_rows(const store::Snapshot& s) {
+  const double side = s.meta.box_width;
+  double sum = 0.0;
+  for (const auto& c : s.contacts) {
+    const auto& a = s.particles[static_cast<std::size_t>(c.i)];
+    const auto& b = s.particles[static_cast<std::size_t>(c.j)];
+    const double lx = std::remainder(a.x - b.x, side), ly = std::remainder(a.y - b.y, side);
+    sum += c.fn * std::hypot(lx, ly);
+  }
+  return 0.5 * sum / (side * side);
 }
 
 struct BadInput {
@@ -137,6 +154,14 @@ TEST(Compress, StoresEachRequestedPhiTheJammingPointAndAnalysablePeriodicPacking
                           seq));
       EXPECT_NEAR(recomputed, phi, 1e-12 * phi) << "seq " << seq;
     }
+    // The stored pressure is that of the stored contacts.
+    store::SnapshotStore snaps(db);
+    for (const auto& meta : snaps.list(1)) {
+      const store::Snapshot s = snaps.read(meta.snapshot_id);
+      ASSERT_TRUE(s.meta.pressure.has_value());
+      const double p = pressure_from_rows(s);
+      EXPECT_NEAR(*s.meta.pressure, p, 1e-12 * std::fabs(p)) << "seq " << meta.seq;
+    }
     EXPECT_EQ(query_int(db, "SELECT count(*) FROM snapshots WHERE box_height IS NULL OR"
                             " box_height != box_width OR pressure IS NULL OR z IS NULL"),
               0);
@@ -190,28 +215,63 @@ TEST(Compress, ResumeAfterAKillReproducesTheUninterruptedRunExactly) {
   EXPECT_NE(resumed.out.find("resuming after snapshot"), std::string::npos) << resumed.out;
   expect_identical(dump(whole), dump(cut));
 
-  // The finished run is reported and not redone, with the same parameters or by id.
+  // The finished run is reported (the same run, 1) and not redone, with the same parameters
+  // or by id: not a byte of the database changes.
   const std::string before = gn::testing::read_bytes(cut);
   const auto again = run_process(compress(cut, params), dir.file("cut3"));
   EXPECT_EQ(again.exit_code, 0);
-  EXPECT_NE(again.out.find("already finished"), std::string::npos) << again.out;
+  EXPECT_EQ(again.out.rfind("run 1 with these parameters is already finished", 0), 0u)
+      << again.out;
+  EXPECT_EQ(gn::testing::read_bytes(cut), before);
   const auto by_id = run_process({GN_COMPRESS, "--db", cut, "--resume", "1"}, dir.file("cut4"));
   EXPECT_EQ(by_id.exit_code, 0);
-  EXPECT_NE(by_id.out.find("already finished"), std::string::npos) << by_id.out;
+  EXPECT_EQ(by_id.out.rfind("run 1 is already finished", 0), 0u) << by_id.out;
+  EXPECT_EQ(gn::testing::read_bytes(cut), before);
   EXPECT_EQ(stored_snapshots(cut), 7);
 }
 
-TEST(Compress, ContinuousModeStoresUnrelaxedSnapshotsOfTheSameTrajectory) {
+TEST(Compress, ContinuousModeStoresTheMovingPackingOnTheCompressionTrajectory) {
   TempDir dir;
   const std::string path = dir.file("c.db");
-  const auto r = run_process(compress(path, {"--phi", "0.8,0.85", "--mode", "continuous"}),
+  // 0.81 and 0.815: no probe-grid point (0.76, 0.78, ...) between them, so the trajectory
+  // goes from one to the other in one run of compression steps.
+  const auto r = run_process(compress(path, {"--phi", "0.81,0.815", "--mode", "continuous"}),
                              dir.file("run"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   store::Database db(path, store::OpenMode::ReadOnly);
-  EXPECT_EQ(query_int(db, "SELECT count(*) FROM snapshots WHERE relax_time = 0"), 2);
   EXPECT_EQ(query_int(db, "SELECT count(*) FROM run_params WHERE name = 'mode' AND"
                           " value = 'continuous'"),
             1);
+  store::SnapshotStore snaps(db);
+  const auto list = snaps.list(1);
+  ASSERT_EQ(list.size(), 2u);
+  for (const auto& [meta, phi] : {std::pair{list[0], 0.81}, std::pair{list[1], 0.815}}) {
+    const store::Snapshot s = snaps.read(meta.snapshot_id);
+    EXPECT_EQ(s.meta.relax_time, 0.0);
+    EXPECT_EQ(s.meta.flags, 0);
+    // phi exactly as requested (the last compression step lands on it) and as the stored radii
+    // and side give it: rounding only.
+    EXPECT_NEAR(s.meta.phi, phi, 1e-12 * phi);
+    double area = 0.0;
+    for (const auto& p : s.particles) area += std::numbers::pi * p.r * p.r;
+    EXPECT_NEAR(area / (s.meta.box_width * s.meta.box_width), phi, 1e-12 * phi);
+    // Not relaxed: grains still move faster than any relaxed packing (v_tol = 1e-3).
+    double v2 = 0.0;
+    for (const auto& p : s.particles) v2 = std::max(v2, p.vx * p.vx + p.vy * p.vy);
+    EXPECT_GT(std::sqrt(v2), 1e-3) << "phi " << phi;
+    // The stored pressure is that of the stored contacts (dynamic ones included).
+    ASSERT_TRUE(s.meta.pressure.has_value());
+    const double p = pressure_from_rows(s);
+    EXPECT_NEAR(*s.meta.pressure, p, 1e-12 * std::fabs(p)) << "phi " << phi;
+  }
+  // Between the snapshots only compression steps, each shrinking the side by 1 - rate dt
+  // (rate 1e-2, dt 1e-4), the last landing on the target: ceil(ln(L2 / L1) / ln(1 - rate dt))
+  // with L ~ phi^-1/2. Repeated rounding of the side (~1e-12 relative after 3000 steps) can
+  // move the count by one only if the quotient is that close to an integer.
+  const double rate_dt = 1e-2 * 1e-4;
+  const double expected = std::ceil(0.5 * std::log(0.81 / 0.815) / std::log1p(-rate_dt));
+  EXPECT_NEAR(static_cast<double>(list[1].steps - list[0].steps), expected, 1.0);
+  EXPECT_GT(expected, 3000.0);
 }
 
 }  // namespace

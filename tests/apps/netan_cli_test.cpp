@@ -611,6 +611,44 @@ TEST_F(NetanDb, ExportedCsvAnalysedByNetanFileGivesTheStoredAnalysis) {
   }
 }
 
+TEST(NetanFile, PeriodicBoxGivesTheTorusNetwork) {
+  // The 4 x 4 square lattice of touching unit grains in a 4 x 4 periodic box, as CSV: every
+  // grain has 4 contacts, 8 of them through the boundary. On the torus: 32 edges, one
+  // component, 16 square faces; distances dx + dy with dx, dy in {0, 1, 2, 1}, so per grain
+  // 4 (0 + 1 + 2 + 1) * 2 = 32 and over the 120 unordered pairs 16 * 32 / 2 = 256; D = 4.
+  TempDir dir;
+  const std::string disks = dir.file("disks.csv"), contacts = dir.file("contacts.csv");
+  {
+    std::ofstream d(disks), c(contacts);
+    d << "id,x,y,r\n";
+    c << "i,j,fn\n";
+    for (int k = 0; k < 16; ++k) {
+      d << k << ',' << 0.5 + k % 4 << ',' << 0.5 + k / 4 << ",0.5\n";
+      const int right = (k % 4 + 1) % 4 + 4 * (k / 4), up = (k + 4) % 16;
+      for (const int j : {right, up}) c << std::min(k, j) << ',' << std::max(k, j) << ",1\n";
+    }
+  }
+  const auto r = netan(dir, {"file", "--disks", disks, "--contacts", contacts, "--periodic", "4",
+                             "4", "--fstar", "0"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("{\"n_nodes\": 16, \"n_edges\": 32, \"mean_degree\": 4, "
+                        "\"n_components\": 1, \"giant_size\": 16, \"sum_dist\": 256, "
+                        "\"n_pairs\": 120, \"mean_path\": 2.1333333333333333, \"diameter\": 4, "
+                        "\"polygons\": {\"3\": 0, \"4\": 16, \"5\": 0, \"6\": 0,",
+                        0),
+            0u)
+      << r.out;
+  for (const auto& bad : {std::vector<std::string>{"--periodic", "4"},
+                          std::vector<std::string>{"--periodic", "4", "0"}}) {
+    std::vector<std::string> args = {"file", "--disks", disks, "--contacts", contacts};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const auto b = netan(dir, args);
+    EXPECT_EQ(b.exit_code, 2) << b.err;
+    EXPECT_EQ(count_lines(b.err), 1) << b.err;
+    EXPECT_NE(b.err.find("--periodic"), std::string::npos) << b.err;
+  }
+}
+
 std::vector<std::string> lines_of(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::string> lines;

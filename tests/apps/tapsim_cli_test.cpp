@@ -2,11 +2,16 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <thread>
 
 #include "gn/store/database.hpp"
@@ -149,11 +154,13 @@ TEST(Tapsim, ResumeAfterAKillReproducesTheUninterruptedRunExactly) {
   EXPECT_NE(resumed.out.find("resuming after snapshot"), std::string::npos) << resumed.out;
   expect_identical(dump(whole), dump(cut));
 
-  // The finished run is reported and not redone.
+  // The finished run is reported (the same run, 1) and not redone: not a byte changes.
   const std::string before = bytes_of(cut);
   const auto again = run_process(tapsim(cut, params), dir.file("cut3"));
   EXPECT_EQ(again.exit_code, 0);
-  EXPECT_NE(again.out.find("already finished"), std::string::npos) << again.out;
+  EXPECT_EQ(again.out.rfind("run 1 with these parameters is already finished", 0), 0u)
+      << again.out;
+  EXPECT_EQ(bytes_of(cut), before);
   EXPECT_EQ(stored_snapshots(cut), 31);
 }
 
@@ -179,26 +186,156 @@ TEST(Tapsim, ExplicitResumeUsesTheStoredParameters) {
   EXPECT_EQ(missing.exit_code, 2);
 }
 
-TEST(Tapsim, TwoProcessesWritingOneDatabaseBothFinish) {
+TEST(Tapsim, TwoProcessesWritingOneDatabaseStoreWhatEachStoresAlone) {
   TempDir dir;
+  const std::vector<std::string> first = {"--gamma", "1", "--taps", "25"};
+  const std::vector<std::string> second = {"--gamma", "8", "--taps", "25"};
+  // Alone: one run after the other in one database (runs 1 and 2).
+  const std::string alone = dir.file("alone.db");
+  ASSERT_EQ(run_process(tapsim(alone, first), dir.file("alone1")).exit_code, 0);
+  ASSERT_EQ(run_process(tapsim(alone, second), dir.file("alone2")).exit_code, 0);
+  // Together: the second starts once the first has created the database, its run 1 and the
+  // deposit (so the run ids are those above), while the first still has all its taps to do.
   const std::string db = dir.file("shared.db");
-  Process a(tapsim(db, {"--gamma", "1", "--taps", "25"}), dir.file("a"));
-  Process b(tapsim(db, {"--gamma", "8", "--taps", "25"}), dir.file("b"));
+  Process a(tapsim(db, first), dir.file("a"));
+  while (a.running() && stored_snapshots(db) < 1)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ASSERT_TRUE(a.running()) << "the first run finished before the second started";
+  Process b(tapsim(db, second), dir.file("b"));
   const auto ra = a.wait();
   const auto rb = b.wait();
   EXPECT_EQ(ra.exit_code, 0) << ra.err;
   EXPECT_EQ(rb.exit_code, 0) << rb.err;
+  // Every stored value of each run is what it stores alone, bit for bit.
+  expect_identical(dump(alone), dump(db));
   store::Database check(db, store::OpenMode::ReadOnly);
-  store::Statement st(check,
-                      "SELECT r.status, count(s.snapshot_id) FROM runs r JOIN snapshots s"
-                      " USING (run_id) GROUP BY r.run_id ORDER BY r.run_id");
-  int runs = 0;
-  while (st.step()) {
-    ++runs;
-    EXPECT_EQ(st.column_text(0), "finished");
-    EXPECT_EQ(st.column_int(1), 26);
+  store::Statement st(check, "SELECT count(*) FROM runs WHERE status = 'finished'");
+  ASSERT_TRUE(st.step());
+  EXPECT_EQ(st.column_int(0), 2);
+  // The writes did interleave: run 2 stored a snapshot before run 1 stored its last.
+  store::Statement order(check,
+                         "SELECT (SELECT min(snapshot_id) FROM snapshots WHERE run_id = 2) <"
+                         " (SELECT max(snapshot_id) FROM snapshots WHERE run_id = 1)");
+  ASSERT_TRUE(order.step());
+  EXPECT_EQ(order.column_int(0), 1);
+}
+
+/// Area of the disk of centre height yc and radius r between heights lo < hi: the integral of
+/// the chord 2 sqrt(r^2 - u^2) over u = y - yc, with the antiderivative
+/// u sqrt(r^2 - u^2) + r^2 asin(u / r) (written here, independently of gn::dem).
+double band_area(double yc, double r, double lo, double hi) {
+  const auto antiderivative = [r](double u) {
+    u = std::clamp(u, -r, r);
+    return u * std::sqrt(r * r - u * u) + r * r * std::asin(u / r);
+  };
+  return antiderivative(hi - yc) - antiderivative(lo - yc);
+}
+
+/// What a stored tapsim snapshot's phi, column_height and n_rattlers must be, from its stored
+/// grains and contacts alone. The box is at rest (floor at y = 0) when a snapshot is taken.
+/// Column height H: top of the highest grain; the slab: height H/2 centred at the centre of
+/// mass (masses ~ r^2, uniform density); phi: exact disk area in the slab / (width H/2);
+/// rattlers: grains whose only contact is the floor (j = -1).
+struct FromRows {
+  double phi, column_height;
+  std::int64_t rattlers;
+};
+FromRows from_rows(const store::Snapshot& s) {
+  double top = -1e300, mass = 0.0, moment = 0.0;
+  for (const auto& p : s.particles) {
+    top = std::max(top, p.y + p.r);
+    mass += p.r * p.r;
+    moment += p.r * p.r * p.y;
   }
-  EXPECT_EQ(runs, 2);
+  const double height = top, cm = moment / mass;
+  double area = 0.0;
+  for (const auto& p : s.particles)
+    area += band_area(p.y, p.r, cm - 0.25 * height, cm + 0.25 * height);
+  std::vector<int> count(s.particles.size(), 0), floor(s.particles.size(), 0);
+  for (const auto& c : s.contacts) {
+    ++count[static_cast<std::size_t>(c.i)];
+    if (c.j >= 0) ++count[static_cast<std::size_t>(c.j)];
+    if (c.j == -1) floor[static_cast<std::size_t>(c.i)] = 1;
+  }
+  std::int64_t rattlers = 0;
+  for (std::size_t k = 0; k < count.size(); ++k) rattlers += count[k] == 1 && floor[k];
+  return {area / (s.meta.box_width * 0.5 * height), height, rattlers};
+}
+
+/// Checks every snapshot of `run` against from_rows; returns the total of n_rattlers.
+std::int64_t expect_stored_state_matches_rows(const std::string& path, std::int64_t run) {
+  store::Database db(path, store::OpenMode::ReadOnly);
+  store::SnapshotStore snaps(db);
+  std::int64_t rattlers = 0;
+  for (const auto& meta : snaps.list(run)) {
+    const store::Snapshot s = snaps.read(meta.snapshot_id);
+    const FromRows r = from_rows(s);
+    // The same sums up to the asin/acos forms of the segment area: ~1e-16 per grain.
+    EXPECT_NEAR(s.meta.phi, r.phi, 1e-12 * r.phi) << "seq " << meta.seq;
+    EXPECT_NEAR(s.meta.column_height.value_or(0.0), r.column_height, 1e-12 * r.column_height)
+        << "seq " << meta.seq;
+    EXPECT_EQ(s.meta.n_rattlers, r.rattlers) << "seq " << meta.seq;
+    EXPECT_EQ(s.meta.n_contacts, static_cast<std::int64_t>(s.contacts.size()));
+    rattlers += s.meta.n_rattlers;
+  }
+  return rattlers;
+}
+
+TEST(Tapsim, ARelaxationStoppedAtMaxRelaxIsFlaggedAndWarnedAbout) {
+  TempDir dir;
+  const std::string db = dir.file("capped.db");
+  // 0.015 time units = 150 steps: far too short to settle, and not a multiple of the 100-step
+  // check interval (the stored state is the one at the cap, not at the last check).
+  const auto r =
+      run_process(tapsim(db, {"--gamma", "2", "--taps", "3", "--max-relax", "0.015"}),
+                  dir.file("run"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (int seq = 0; seq <= 3; ++seq)
+    EXPECT_NE(r.err.find(fmt::format("warning: snapshot {} did not reach equilibrium", seq)),
+              std::string::npos)
+        << r.err;
+  EXPECT_EQ(count_lines(r.err), 4) << r.err;
+  {
+    store::Database check(db, store::OpenMode::ReadOnly);
+    store::SnapshotStore snaps(check);
+    const auto list = snaps.list(1);
+    ASSERT_EQ(list.size(), 4u);
+    for (const auto& m : list) {
+      EXPECT_EQ(m.flags & store::kFlagRelaxCapped, store::kFlagRelaxCapped) << "seq " << m.seq;
+      EXPECT_NEAR(m.relax_time, 0.015, 1e-12) << "seq " << m.seq;
+    }
+  }
+  expect_stored_state_matches_rows(db, 1);
+
+  // The same bed relaxed to equilibrium: nothing flagged, nothing said.
+  const auto settled = run_process(tapsim(db, {"--gamma", "2", "--taps", "3"}), dir.file("ok"));
+  ASSERT_EQ(settled.exit_code, 0) << settled.err;
+  EXPECT_EQ(settled.err, "");
+  store::Database check(db, store::OpenMode::ReadOnly);
+  store::Statement st(check, "SELECT count(*), total(flags) FROM snapshots WHERE run_id = 2");
+  ASSERT_TRUE(st.step());
+  EXPECT_EQ(st.column_int(0), 4);
+  EXPECT_EQ(st.column_double(1), 0.0);
+}
+
+TEST(Tapsim, StoredPhiColumnHeightAndRattlersAreThoseOfTheStoredGrainsAndContacts) {
+  TempDir dir;
+  const std::string db = dir.file("loose.db");
+  // A sparse polydisperse layer (8 grains on a 12 d floor): free rollers, unequal masses.
+  const std::vector<std::string> bed = {GN_TAPSIM, "--db",    db,   "--n", "8",
+                                        "--width", "12",      "--gamma", "2",   "--taps",
+                                        "4",       "--polydispersity", "0.2", "-q"};
+  const auto r = run_process(bed, dir.file("run"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GT(expect_stored_state_matches_rows(db, 1), 0);  // the rattler count is exercised
+  // The same bed with every relaxation cut at ~2 time units, long after the last check
+  // (every 10000 steps, i.e. at 1): grains are still landing, so the state at the cap is not
+  // the state of the last check, and it is the one stored.
+  std::vector<std::string> capped = bed;
+  capped.insert(capped.end(), {"--check-every", "10000", "--max-relax", "1.9999"});
+  const auto c = run_process(capped, dir.file("capped"));
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  expect_stored_state_matches_rows(db, 2);
 }
 
 TEST(Tapsim, PolydisperseRunStoresItsRadiiAndTheParameterOnlyWhenSet) {
@@ -312,6 +449,73 @@ TEST(Tapsim, InitRunRefusesAnUnfinishedRunWithoutTouchingTheDatabase) {
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("run 1 is not finished"), std::string::npos) << r.err;
   EXPECT_EQ(bytes_of(db), before);
+}
+
+/// The numbers of a tapsim-relax-check table row: the text after the name, split at spaces.
+std::vector<std::string> relax_check_row(const std::string& out, const std::string& name) {
+  const auto at = out.find("\n" + name + " ");
+  if (at == std::string::npos) return {};
+  const auto begin = at + 1 + name.size(), end = out.find('\n', begin);
+  std::istringstream line(out.substr(begin, end - begin));
+  std::vector<std::string> fields;
+  for (std::string f; line >> f;) fields.push_back(f);
+  return fields;
+}
+
+TEST(TapsimRelaxCheck, RelaxesEachStoredSnapshotWithTheRunsParametersAndReportsTheChange) {
+  TempDir dir;
+  const std::string db = dir.file("one.db");
+  // A run of one grain in a 4.39 d box; then snapshots 1 and 2 are replaced by the grain held
+  // at rest in mid-air at the box's centre line (centre heights 1.5 and 2), with stored phi
+  // 0.25 and 0.5 and no contacts. Relaxing them, under any of the stricter criteria, drops
+  // the grain straight down (vx = omega = 0 stay exactly 0) to rest on the floor with
+  // overlap m g / kn = 1e-5: the phi of that state is known, so every dphi is.
+  const auto made = run_process({GN_TAPSIM, "--db", db, "--n", "1", "--width", "4.39", "--gamma",
+                                 "1", "--taps", "2", "-q"},
+                                dir.file("run"));
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  {
+    store::Database d(db, store::OpenMode::ReadWrite);
+    d.exec(
+        "UPDATE particles SET x = 2.195, theta = 0, vx = 0, vy = 0, omega = 0, fx = 0, fy = -1,"
+        " torque = 0, y = (SELECT CASE seq WHEN 1 THEN 1.5 ELSE 2.0 END FROM snapshots s"
+        " WHERE s.snapshot_id = particles.snapshot_id)"
+        " WHERE snapshot_id IN (SELECT snapshot_id FROM snapshots WHERE seq IN (1, 2))");
+    d.exec("DELETE FROM contacts WHERE snapshot_id IN"
+           " (SELECT snapshot_id FROM snapshots WHERE seq IN (1, 2))");
+    d.exec("UPDATE snapshots SET phi = CASE seq WHEN 1 THEN 0.25 ELSE 0.5 END"
+           " WHERE seq IN (1, 2)");
+  }
+  // --discard 0 leaves out the deposit (seq 0), kept as stored.
+  const auto r = run_process({GN_RELAX_CHECK, "--db", db, "--run", "1", "--discard", "0"},
+                             dir.file("check"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Stored phi 0.25 and 0.5: mean 0.375, 95% CI 1.96 s / sqrt(2) with s = 0.25 / sqrt(2).
+  EXPECT_NE(r.out.find("run 1 (Gamma 1), 2 snapshots; phi = 0.3750 +- 0.2450"), std::string::npos)
+      << r.out;
+  const double rest = 0.5 - 1e-5, height = rest + 0.5;
+  const double phi = band_area(rest, 0.5, rest - 0.25 * height, rest + 0.25 * height) /
+                     (4.39 * 0.5 * height);
+  const double d1 = phi - 0.25, d2 = phi - 0.5;
+  for (const char* name : {"stable-steps x10", "v-tol /10", "check-every /10", "all three"}) {
+    const auto f = relax_check_row(r.out, name);
+    ASSERT_EQ(f.size(), 8u) << name << "\n" << r.out;
+    // Printed with three significant digits: half a unit of the third is <= 0.5% of the value.
+    EXPECT_NEAR(std::stod(f[0]), 0.5 * (d1 + d2), 5e-3 * std::fabs(0.5 * (d1 + d2))) << name;
+    EXPECT_NEAR(std::stod(f[1]), 0.5 * (std::fabs(d1) + std::fabs(d2)),
+                5e-3 * 0.5 * (std::fabs(d1) + std::fabs(d2)))
+        << name;
+    EXPECT_NEAR(std::stod(f[2]), std::fabs(d2), 5e-3 * std::fabs(d2)) << name;
+    EXPECT_EQ(std::stod(f[3]), 0.0) << name;  // one grain: no grain-grain contact, <k> = 0
+    EXPECT_EQ(std::stod(f[4]), 0.0) << name;
+    EXPECT_EQ(f[5], "2/2") << name;  // no contact before, the floor after: both changed
+    EXPECT_EQ(f[6], "0") << name;    // none capped
+    EXPECT_GT(std::stod(f[7]), 0.5) << name;  // it fell (sqrt(2) to the floor from 1.5)
+  }
+  const auto bad = run_process({GN_RELAX_CHECK, "--db", db, "--run", "9"}, dir.file("bad"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(count_lines(bad.err), 1) << bad.err;
+  EXPECT_NE(bad.err.find("no tapsim run 9"), std::string::npos) << bad.err;
 }
 
 }  // namespace

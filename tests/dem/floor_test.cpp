@@ -117,12 +117,16 @@ TEST(Floor, BounceHeightsFollowTheClippedOscillatorWithGravity) {
   // Apex heights of the first two bounces of a grain dropped from h0 = 1. Reference: each
   // impact at v = sqrt(2 g h) is the clipped floor oscillator *with* gravity (which lowers e by
   // ~ g t_c / v: 2% at the second impact), integrated by RK4, and h_{k+1} = v_out^2 / (2 g).
-  // Tolerance: the step error of e is within 2 beta dt (restitution_test), so 4 beta dt on
-  // e^2 = h_{k+1}/h_k, i.e. 6% with beta = 150, dt = 1e-4.
-  World w(test::paper_config(), test::one_grain(3.0, kR + 1.0));
+  // Tolerance: the step error of e is within 2 beta dt (restitution_test, scanned over entry
+  // phases), so 4 beta dt on e^2 = h_{k+1}/h_k. Run at dt = 1e-5 (beta = 150: 0.6%) rather than
+  // the paper's 1e-4 (6%, as large as the gravity effect itself), so that the check below can
+  // tell the gravity-corrected reference from the zero-gravity one.
+  WorldConfig config = test::paper_config();
+  config.dt = 1e-5;
+  World w(config, test::one_grain(3.0, kR + 1.0));
   std::vector<double> apex;
   double prev_vy = 0.0;
-  for (int s = 0; s < 40000 && apex.size() < 2; ++s) {
+  for (int s = 0; s < 400000 && apex.size() < 2; ++s) {
     w.step(BoxState{});
     const double vy = w.particles().vy[0];
     if (prev_vy > 0.0 && vy <= 0.0) apex.push_back(w.particles().y[0] - kR);
@@ -130,7 +134,7 @@ TEST(Floor, BounceHeightsFollowTheClippedOscillatorWithGravity) {
   }
   ASSERT_EQ(apex.size(), 2u);
   const ContactParams cp;
-  const double tol = 4.0 * 150.0 * 1e-4;
+  const double tol = 4.0 * 150.0 * config.dt;
   double h = 1.0;
   for (const double measured : apex) {
     const double v_out = test::integrate_clipped_oscillator(1.0, cp, std::sqrt(2.0 * h), 1.0).v_out;
@@ -138,10 +142,10 @@ TEST(Floor, BounceHeightsFollowTheClippedOscillatorWithGravity) {
     EXPECT_NEAR(measured / h, expected / h, tol * expected / h);
     h = expected;
   }
-  // The gravity correction is real: at the second impact the zero-gravity e^2 is off by more
-  // than a third of the tolerance (so this reference, not e^2 = 0.0982, is the right one).
+  // The gravity correction is resolved: at the second impact the zero-gravity e^2 is off by
+  // more than three tolerances (so this reference, not e^2 = 0.0982, is the right one).
   const double e0 = 0.31343691708208593;
-  EXPECT_GT(std::fabs(apex[1] / apex[0] - e0 * e0), 0.3 * tol * e0 * e0);
+  EXPECT_GT(std::fabs(apex[1] / apex[0] - e0 * e0), 3.0 * tol * e0 * e0);
 }
 
 }  // namespace

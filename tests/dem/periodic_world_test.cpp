@@ -302,5 +302,34 @@ TEST(PeriodicWorld, StressMatchesARecomputationFromTheContacts) {
   EXPECT_GT(st.pressure(), 0.0);  // repulsive contacts
 }
 
+TEST(PeriodicWorld, SquareLatticePressureIsTheAnalyticValue) {
+  // An n x n square lattice of unit disks at spacing s < d = 1 in a periodic box of side n s,
+  // at rest: every grain has four contacts of overlap delta = d - s, each carrying
+  // F_n = kn delta (no damping at rest, no tangential spring yet). Per grain, two contacts
+  // (one along x, one along y), each with |l| = s: sigma_xx = sigma_yy = N s kn delta / (n s)^2,
+  // so P = kn delta (d - delta) / s^2 (positive under compression) and sigma_xy = sigma_yx = 0
+  // (every l is along x or y with the force along it). This is the pressure compress stores.
+  const ContactParams cp;
+  for (const double s : {0.98, 0.9}) {
+    const int n = 5;
+    Particles p;
+    for (int k = 0; k < n * n; ++k)
+      p.add((k % n + 0.5) * s, (k / n + 0.5) * s, 0.5, kUnitDensity);
+    PeriodicConfig config;
+    config.contact = cp;
+    const PeriodicWorld world(config, p, n * s);
+    ASSERT_EQ(world.contacts().size(), 2u * n * n) << "s " << s;
+    const double delta = 1.0 - s;
+    const double expected = cp.kn * delta * (1.0 - delta) / (s * s);
+    const Stress st = world.stress();
+    // Rounding only: delta = 1 - |l| loses ~1e-16 / delta relative (5e-15 at delta = 0.02).
+    EXPECT_NEAR(st.pressure(), expected, 1e-12 * expected) << "s " << s;
+    EXPECT_NEAR(st.xx, expected, 1e-12 * expected);
+    EXPECT_NEAR(st.yy, expected, 1e-12 * expected);
+    EXPECT_EQ(st.xy, 0.0);
+    EXPECT_EQ(st.yx, 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace gn::dem

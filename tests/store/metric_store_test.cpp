@@ -1,5 +1,5 @@
 // Analyses and metric rows: exact round trips, pending snapshots, atomic batches, cascades,
-// migration of a version-1 database.
+// migration of a version-1 database and of a version-2 database holding analyses.
 #include "gn/store/metric_store.hpp"
 
 #include <gtest/gtest.h>
@@ -188,6 +188,87 @@ TEST(MetricStore, AVersionOneDatabaseIsMigratedKeepingItsSnapshots) {
   MetricStore store(db);
   const auto a = store.ensure_analysis("a", "v").analysis_id;
   EXPECT_EQ(store.pending_snapshots(a, std::nullopt), (std::vector<std::int64_t>{1}));
+}
+
+/// Runs `sql` on a raw connection (no gn::store: no checks, no migration).
+void exec_raw(sqlite3* raw, const std::string& sql) {
+  char* error = nullptr;
+  const int rc = sqlite3_exec(raw, sql.c_str(), nullptr, nullptr, &error);
+  const std::string message = error ? error : "";
+  sqlite3_free(error);
+  ASSERT_EQ(rc, SQLITE_OK) << message << " in: " << sql;
+}
+
+std::string schema_file(const char* name) {
+  std::ifstream in(std::string(GN_SOURCE_DIR) + "/schemas/" + name);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(MetricStore, AVersionTwoDatabaseIsMigratedKeepingItsAnalysesValueForValue) {
+  TempDir dir;
+  // The rows, written by this build's stores into a current database.
+  const std::string current = dir.file("current.db");
+  std::vector<SnapshotMetrics> written;
+  std::int64_t analysis = 0;
+  {
+    Database db(current, OpenMode::ReadWrite);
+    const auto run = RunStore(db).create("tapsim", 1, "test", {{"gamma", "4"}});
+    const auto s0 = add_snapshot(db, run, 0), s1 = add_snapshot(db, run, 1);
+    MetricStore store(db);
+    analysis = store.ensure_analysis("fstar=0,0.5", "v1").analysis_id;
+    written = {sample_metrics(s0, analysis), sample_metrics(s1, analysis)};
+    written[1].network.mean_degree = 0.1 + 0.2;  // a value of every bit pattern, not a copy
+    written[1].polygons.pop_back();
+    store.write(written);
+  }
+  // A version-2 database (schemas 001 and 002 by hand) holding the same rows: every column
+  // that version 2 has, copied value for value from the current database.
+  const std::string path = dir.file("v2.db");
+  {
+    sqlite3* raw = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
+    exec_raw(raw, schema_file("001_initial.sql"));
+    exec_raw(raw, schema_file("002_network.sql"));
+    exec_raw(raw, fmt::format("PRAGMA application_id = {}; PRAGMA user_version = 2;",
+                              kApplicationId));
+    exec_raw(raw, fmt::format("ATTACH '{}' AS cur", current));
+    for (const char* table : {"runs", "run_params", "snapshots", "particles", "contacts",
+                              "analyses", "network_metrics", "polygon_counts", "force_networks",
+                              "force_histograms"}) {
+      sqlite3_stmt* st = nullptr;
+      ASSERT_EQ(sqlite3_prepare_v2(raw,
+                                   fmt::format("SELECT group_concat(name, ', ') FROM "
+                                               "pragma_table_info('{}', 'main')",
+                                               table)
+                                       .c_str(),
+                                   -1, &st, nullptr),
+                SQLITE_OK);
+      ASSERT_EQ(sqlite3_step(st), SQLITE_ROW);
+      const std::string columns = reinterpret_cast<const char*>(sqlite3_column_text(st, 0));
+      sqlite3_finalize(st);
+      exec_raw(raw, fmt::format("INSERT INTO main.{0} ({1}) SELECT {1} FROM cur.{0}", table,
+                                columns));
+    }
+    exec_raw(raw, "DETACH cur");
+    sqlite3_close(raw);
+  }
+  Database db(path, OpenMode::ReadWrite);
+  EXPECT_GT(db.schema_version(), 2);
+  MetricStore store(db);
+  for (const SnapshotMetrics& m : written) {
+    const auto read = store.read(m.snapshot_id, analysis);
+    ASSERT_TRUE(read.has_value()) << "snapshot " << m.snapshot_id;
+    EXPECT_EQ(*read, m) << "snapshot " << m.snapshot_id;  // every field, bit for bit
+  }
+  ASSERT_EQ(store.analyses().size(), 1u);
+  EXPECT_EQ(store.analyses()[0].params, "fstar=0,0.5");
+  EXPECT_TRUE(store.pending_snapshots(analysis, std::nullopt).empty());
+  // The census view over the migrated rows: only the first snapshot kept its 9-gon at 0.5.
+  Statement st(db, "SELECT snapshot_id, n8plus FROM polygon_census WHERE fstar = 0.5");
+  ASSERT_TRUE(st.step());
+  EXPECT_EQ(st.column_int(0), written[0].snapshot_id);
+  EXPECT_EQ(st.column_double(1), 1.0);
+  EXPECT_FALSE(st.step());
 }
 
 }  // namespace

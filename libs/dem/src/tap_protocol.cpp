@@ -23,7 +23,9 @@ RelaxResult relax(World& world, EquilibriumDetector& detector) {
     world.step(BoxState{0.0, 0.0});
   }
   result.relax_time = static_cast<double>(world.steps() - start) * dt;
-  result.rattlers = detector.rattlers();
+  // Of the state the relaxation ends in: a capped one ends between two checks, so the
+  // detector's count (of its last check) may be of an earlier state.
+  result.rattlers = count_free_rollers(world);
   result.steps = world.steps() - start;
   return result;
 }

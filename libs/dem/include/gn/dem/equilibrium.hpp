@@ -16,6 +16,9 @@ struct EquilibriumParams {
   double max_relax = 200.0;           ///< cap on the relaxation time [sqrt(d/g)]; flagged
 };
 
+/// Number of free rollers (grains whose only contact is the floor) of the world as it is now.
+int count_free_rollers(const World& world);
+
 /// Decides when a relaxing packing is in mechanical equilibrium.
 ///
 /// The packing is in equilibrium when (a) every grain touches something (a grain without
