@@ -7,15 +7,9 @@ add_library(gn_bench_bed STATIC settled_bed.cpp)
 target_include_directories(gn_bench_bed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gn_bench_bed PUBLIC gn::dem PRIVATE gn_determinism gn_warnings gn_sanitizers)
 
-set(GN_BENCH_SOURCES tap_bench.cpp compress_bench.cpp)
-set(GN_BENCH_DEPS gn_bench_bed gn::dem benchmark::benchmark_main)
-# Network benchmarks, written separately; only when both the file and gn::network exist.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/network_bench.cpp AND TARGET gn::network)
-  list(APPEND GN_BENCH_SOURCES network_bench.cpp)
-  list(APPEND GN_BENCH_DEPS gn::network)
-endif()
-
-gn_add_executable(gn_bench SOURCES ${GN_BENCH_SOURCES} DEPS ${GN_BENCH_DEPS})
+gn_add_executable(gn_bench
+  SOURCES tap_bench.cpp compress_bench.cpp network_bench.cpp
+  DEPS gn_bench_bed gn::dem gn::network benchmark::benchmark_main)
 
 # Writes the settled bed as a LAMMPS data file (atom_style sphere) for bench/compare-lammps.
 gn_add_executable(make_lammps_bed SOURCES make_lammps_bed.cpp DEPS gn_bench_bed gn::dem)

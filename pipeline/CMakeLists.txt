@@ -1,17 +1,6 @@
-# The pipeline's presets as build targets (cmake --build build --target pipeline-quick runs
-# `make -C pipeline PRESET=quick report` with this build's tools) and its end-to-end CTest check.
-set(GN_PIPELINE_TOOLS tapsim netan)
-if(TARGET compress)
-  list(APPEND GN_PIPELINE_TOOLS compress)
-endif()
-foreach(preset quick paper tiny)
-  add_custom_target(pipeline-${preset}
-    COMMAND make --no-print-directory -C ${CMAKE_CURRENT_SOURCE_DIR} -j 2 PRESET=${preset}
-            BUILD=${PROJECT_BINARY_DIR} report
-    USES_TERMINAL VERBATIM)
-  add_dependencies(pipeline-${preset} ${GN_PIPELINE_TOOLS})
-endforeach()
-
+# The pipeline's end-to-end CTest check. Orchestration runs one way: pipeline/Makefile configures
+# and builds with CMake, then runs the presets; CMake never runs the presets (the check below
+# runs the tiny preset's rules with this build's tools, which Make does not rebuild).
 if(GN_BUILD_TESTS)
   # The tiny preset through the whole chain (seconds), in this build's directory; it runs in
   # the sanitizer build too (tools under ASan/UBSan; gnuplot, sqlite3 and python3 as installed).

@@ -15,9 +15,7 @@ JOBS       ?= 2
 TAPSIM     := $(BUILD)/apps/tapsim/tapsim
 NETAN      := $(BUILD)/apps/netan/netan
 COMPRESS   := $(BUILD)/apps/compress/compress
-# compress is built and run once its sources are in the tree.
-HAVE_COMPRESS := $(wildcard $(ROOT)/apps/compress/CMakeLists.txt)
-TOOL_TARGETS  := tapsim netan $(if $(HAVE_COMPRESS),compress)
+TOOL_TARGETS := tapsim netan compress
 
 .PHONY: all setup configure build tools test test-sanitize quick paper
 all: quick

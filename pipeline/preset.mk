@@ -4,7 +4,9 @@
 #                     real cache: a finished run with the same parameters is not redone, an
 #                     unfinished one resumes, so interrupting and re-running make continues)
 #   analysis.stamp    netan analyze over the database (a no-op for analysed snapshots)
-#   data/*.csv        netan summary and the SQL of sql/ over the sweep's runs (data/runs.csv)
+#   transient.stamp   netan transient: the first DISCARD taps of each measurement run
+#   data/*.csv        netan summary and the SQL of sql/ over the sweep's runs (data/runs.csv),
+#                     all reading the state views of schemas/004_states.sql
 #   figures/*.svg|png gnuplot scripts of plots/, Fig. 2 from netan render
 #   report.html       report.py
 #
@@ -46,16 +48,17 @@ PY   := python3
 hash = $(shell printf '%s' '$(1)' | md5sum | cut -c1-10)
 TAPSIM_ARGS := --n $(N) --seed $(SEED) $(if $(NU),--nu $(NU)) $(TAPSIM_OPTS)
 
-# $(call run_tapsim,GAMMA,TAPS,EXTRA ARGS): one tapsim run into the database; the stamp ($@) gets
-# the run id from tapsim's "run N: ..." line. Progress lines go to stderr, labelled by Gamma.
-define run_tapsim
+# $(call run_tool,LABEL,COMMAND): one tapsim or compress run into the database; the stamp ($@)
+# gets the run id from the tool's "run N: ..." line. Progress lines go to stderr, labelled.
+define run_tool
 @mkdir -p $(RUNS)
-$(TAPSIM) --db $(DB) --gamma $(1) --taps $(2) $(TAPSIM_ARGS) $(3) \
-  --progress-every $(PROGRESS_EVERY) 2>&1 >$@.out | sed -u 's/^/  [Gamma $(1)] /'
-@sed 's/^/  [Gamma $(1)] /' $@.out
+$(2) --progress-every $(PROGRESS_EVERY) 2>&1 >$@.out | sed -u 's/^/  [$(1)] /'
+@sed 's/^/  [$(1)] /' $@.out
 @sed -n 's/^run \([0-9][0-9]*\)[: ].*/\1/p' $@.out | head -n 1 > $@.tmp && test -s $@.tmp
 @mv $@.tmp $@
 endef
+# $(call run_tapsim,GAMMA,TAPS,EXTRA ARGS)
+run_tapsim = $(call run_tool,Gamma $(1),$(TAPSIM) --db $(DB) --gamma $(1) --taps $(2) $(TAPSIM_ARGS) $(3))
 
 # The annealing chain: stage k = word k of ANNEAL (GAMMA:TAPS), from the deposit (k = 1) or
 # from the last snapshot of stage k - 1. A stage's name encodes every stage up to it.
@@ -81,25 +84,16 @@ TAP_STAMPS  := $(foreach g,$(shell printf '%s\n' $(GAMMAS) | sort -g -r),$(RUNS)
 $(RUNS)/tap-g%-$(MEASURE_TAG).run: $(ANNEAL_LAST) | $(TAPSIM)
 	$(call run_tapsim,$*,$(TAPS),$(if $(ANNEAL_LAST),--init-run $$(cat $<)))
 
-# One compressed run (periodic box, no gravity) per seed of COMPRESS_SEEDS, each with a snapshot
-# at each of COMPRESS_PHIS; the figures pool the packings of equal phi.
-ifneq ($(HAVE_COMPRESS),)
+# One compress run (periodic box, no gravity) per seed of COMPRESS_SEEDS, each with a snapshot
+# at each of COMPRESS_PHIS; its packings of one phi pool into one state over the seeds.
 comma := ,
 compress_stamp = $(RUNS)/compress-n$(COMPRESS_N)-$(call hash,$(subst $(comma),_,$(COMPRESS_PHIS)) $(COMPRESS_MODE) $(1) $(COMPRESS_OPTS)).run
 COMPRESS_STAMP := $(foreach s,$(COMPRESS_SEEDS),$(call compress_stamp,$(s)))
 define compress_rule
 $(call compress_stamp,$(1)): | $(COMPRESS)
-	@mkdir -p $(RUNS)
-	$(COMPRESS) --db $(DB) --n $(COMPRESS_N) --phi $(COMPRESS_PHIS) --mode $(COMPRESS_MODE) --seed $(1) \
-	  $(COMPRESS_OPTS) --progress-every $(PROGRESS_EVERY) 2>&1 >$$@.out | sed -u 's/^/  [compress seed $(1)] /'
-	@sed 's/^/  [compress seed $(1)] /' $$@.out
-	@sed -n 's/^run \([0-9][0-9]*\)[: ].*/\1/p' $$@.out | head -n 1 > $$@.tmp && test -s $$@.tmp
-	@mv $$@.tmp $$@
+	$$(call run_tool,compress seed $(1),$$(COMPRESS) --db $$(DB) --n $$(COMPRESS_N) --phi $$(COMPRESS_PHIS) --mode $$(COMPRESS_MODE) --seed $(1) $$(COMPRESS_OPTS))
 endef
 $(foreach s,$(COMPRESS_SEEDS),$(eval $(call compress_rule,$(s))))
-else
-COMPRESS_STAMP :=
-endif
 
 RUN_STAMPS := $(ANNEAL_STAMPS) $(TAP_STAMPS) $(COMPRESS_STAMP)
 runs: $(RUN_STAMPS)
@@ -121,29 +115,32 @@ $(DATA)/runs.csv: $(RUN_STAMPS) $(KEY)
 	@$(foreach k,$(STAGES),echo "anneal,$(k),$$(cat $(call stage_stamp,$(k))),$(call stage_gamma,$(k))" >> $@.tmp;)
 	@$(foreach g,$(GAMMAS),echo "tapped,0,$$(cat $(RUNS)/tap-g$(g)-$(MEASURE_TAG).run),$(g)" >> $@.tmp;)
 	@for f in $(COMPRESS_STAMP); do echo "compressed,0,$$(cat $$f),0" >> $@.tmp; done
-	$(if $(COMPRESS_STAMP),,@echo "pipeline: no compress tool in this tree (apps/compress):" \
-	  "no compressed run; the compressed panels of Figs. 5 and 6 say so")
 	@mv $@.tmp $@
 
-# Per state (run and Gamma; a compress snapshot is a state): mean and 95% CI from netan summary,
-# tapped states by increasing Gamma.
-$(DATA)/summary_all.csv: $(OUT)/analysis.stamp $(KEY)
-	$(NETAN) summary --db $(DB) --discard $(DISCARD) --csv > $@
-$(DATA)/tapped.csv $(DATA)/compressed.csv &: $(DATA)/summary_all.csv $(DATA)/runs.csv
-	$(PY) $(CURDIR)/select_states.py $(DATA)/runs.csv $< $(DATA)/tapped.csv $(DATA)/compressed.csv
+# The transient of every measurement run: its first DISCARD taps (netan transient; the state
+# views of schemas/004_states.sql read it).
+$(OUT)/transient.stamp: $(TAP_STAMPS) $(KEY) | $(NETAN)
+	$(NETAN) transient --db $(DB) --discard $(DISCARD) --run $(foreach f,$(TAP_STAMPS),$$(cat $(f)))
+	@touch $@
+STATES_READY := $(OUT)/analysis.stamp $(OUT)/transient.stamp
+
+# Every state of the database with its mean and 95% CI (netan summary; the same numbers as the
+# sweep's tapped.csv and compressed.csv, which the SQL below selects from the same view).
+$(DATA)/summary_all.csv: $(STATES_READY)
+	$(NETAN) summary --db $(DB) --csv > $@
 
 # The SQL of sql/ on the database (read-only), with the sweep's runs in temp table sel. Several
 # run at once under make -j: the busy timeout makes one wait while another opens the WAL.
 SQLITE = sqlite3 -batch -readonly -csv -header -cmd ".timeout 10000" \
   -cmd "CREATE TEMP TABLE sel (role TEXT, stage INTEGER, run_id INTEGER, gamma REAL)" \
   -cmd ".import --csv --skip 1 $(DATA)/runs.csv sel" \
-  -cmd "CREATE TEMP TABLE cfg AS SELECT $(DISCARD) AS discard, $(FIG2_GAMMA) AS fig2_gamma" \
+  -cmd "CREATE TEMP TABLE cfg AS SELECT $(FIG2_GAMMA) AS fig2_gamma" \
   -cmd ".read $(CURDIR)/sql/states.sql" $(DB)
-SQL_DATA := force_networks force_histograms polygon_forces phi_per_tap fig2_snapshot
-$(DATA)/%.csv: $(CURDIR)/sql/%.sql $(CURDIR)/sql/states.sql $(OUT)/analysis.stamp $(DATA)/runs.csv $(KEY)
+SQL_DATA := tapped compressed force_networks force_histograms polygon_forces phi_per_tap fig2_snapshot
+$(DATA)/%.csv: $(CURDIR)/sql/%.sql $(CURDIR)/sql/states.sql $(STATES_READY) $(DATA)/runs.csv $(KEY)
 	$(SQLITE) < $< > $@
 
-DATA_FILES := $(DATA)/tapped.csv $(DATA)/compressed.csv $(foreach d,$(SQL_DATA),$(DATA)/$(d).csv)
+DATA_FILES := $(DATA)/summary_all.csv $(foreach d,$(SQL_DATA),$(DATA)/$(d).csv)
 data: $(DATA_FILES)
 
 # ---- figures ------------------------------------------------------------------------------------
@@ -174,9 +171,10 @@ $(FIG)/fig2_contacts.svg $(FIG)/fig2_contacts.png $(FIG)/fig2_forces.svg $(FIG)/
 figures: $(FIGURE_FILES)
 
 # ---- report -------------------------------------------------------------------------------------
-$(OUT)/report.html: $(CURDIR)/report.py $(FIGURE_FILES) $(DATA_FILES) $(DATA)/runs.csv $(KEY)
-	$(PY) $(CURDIR)/report.py --preset $(PRESET) --db $(DB) --data $(DATA) --figures $(FIG) \
-	  --discard $(DISCARD) -o $@
+$(OUT)/report.html: $(CURDIR)/report.py $(CURDIR)/sql/states.sql $(FIGURE_FILES) $(DATA_FILES) \
+    $(DATA)/runs.csv $(KEY)
+	$(PY) $(CURDIR)/report.py --preset $(PRESET) --db $(DB) --runs $(DATA)/runs.csv \
+	  --states-sql $(CURDIR)/sql/states.sql --figures $(FIG) -o $@
 report: $(OUT)/report.html
 	@echo "report: $(OUT)/report.html"
 

@@ -3,26 +3,33 @@
 paper's key test as numbers (states of equal phi on the two sides of the phi minimum compared
 descriptor by descriptor). Python 3 standard library only. Also prints phi per Gamma on stdout.
 
-Usage: report.py --preset P --db results.db --data DIR --figures DIR --discard K -o report.html
+Three stages: load() reads the sweep from the database over one read-only connection into plain
+dataclasses (the states and their statistics are the schema's state views, selected for the
+sweep by sql/states.sql, as for every data file); analyse() runs the key test and the
+stationarity check on them; the render functions write HTML and the stdout summary.
+
+Usage: report.py --preset P --db results.db --runs data/runs.csv --states-sql sql/states.sql
+                 --figures DIR -o report.html
 """
 import argparse
 import base64
-import collections
 import csv
+import dataclasses
 import datetime
 import html
 import math
 import os
 import sqlite3
+from typing import Optional
 
-# (column stem in netan summary's CSV, name in the report, sign): Sigma is stored negative under
-# compression, the report shows -Tr Sigma.
+# (column stem of state_summary, name in the report). Tr Sigma as netan stores it.
 DESCRIPTORS = [
-    ("mean_degree", "⟨k⟩", 1), ("mean_path", "⟨l⟩", 1), ("diameter", "D", 1),
-    ("n3", "triangles", 1), ("n4", "squares", 1), ("n5", "pentagons", 1),
-    ("n6", "hexagons", 1), ("n7", "heptagons", 1), ("n8plus", "8+ polygons", 1),
-    ("sigma_trace", "−Tr Σ", -1),
+    ("mean_degree", "⟨k⟩"), ("mean_path", "⟨l⟩"), ("diameter", "D"),
+    ("n3", "triangles"), ("n4", "squares"), ("n5", "pentagons"),
+    ("n6", "hexagons"), ("n7", "heptagons"), ("n8plus", "8+ polygons"),
+    ("sigma_trace", "Tr Σ"),
 ]
+STEMS = ["phi"] + [stem for stem, _ in DESCRIPTORS]
 
 FIGURES = [
     ("fig1_phi", "Fig. 1. Steady-state packing fraction φ (slab of height H/2 centred at the "
@@ -43,32 +50,162 @@ FIGURES = [
      "above jamming, (b) tapped states in the force slab (legend in order of increasing Γ)."),
     ("fig7_polygon_forces", "Fig. 7. Mean normal force on a polygon's contacts, relative to "
      "⟨F_n⟩, against the polygon size (force slab for tapped states)."),
-    ("sigma_trace", "Beyond the paper: −Tr Σ of the force moment tensor in the force slab "
+    ("sigma_trace", "Beyond the paper: Tr Σ of the force moment tensor in the force slab "
      "against Γ and φ."),
     ("transient", "The transient: φ after every tap of the annealing chain and of each "
      "measurement run (dashed line: the end of the discarded transient)."),
 ]
 
-
-def read_csv(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
-
-
-def value(state, stem):
-    sign = next((s for c, _, s in DESCRIPTORS if c == stem), 1)
-    return sign * float(state[stem + "_mean"]), float(state[stem + "_ci"] or 0)
+# The stationarity check: phi moving by less than this over the kept taps is 'frozen' (a few
+# times less than the tap-to-tap spread of packings that rearrange).
+FROZEN_SPREAD = 1e-3
 
 
-def fmt(mean, ci, digits=4):
-    return f"{mean:.{digits}g} ± {ci:.2g}"
+# ---- data ---------------------------------------------------------------------------------------
+
+@dataclasses.dataclass(frozen=True)
+class Estimate:
+    """A state's mean of one quantity and its 95% CI (0 when n = 1: no spread measured)."""
+    mean: float
+    ci: float
+
+
+@dataclasses.dataclass
+class State:
+    """One row of the schema's state_summary for this sweep (see schemas/004_states.sql)."""
+    kind: str          # 'tapped' or 'compressed'
+    run: int           # state_run: the tapsim run; for compressed, the lowest run id pooled
+    seq: int           # state_seq: 0 for tapped, the requested phi's number for compressed
+    gamma: float
+    n: int
+    runs: int
+    discard: int
+    n_capped: int
+    phi_min: float
+    phi_max: float
+    values: dict       # stem -> Estimate
+    halves: tuple = ()  # (first, second) phi Estimates, when the state has two halves
+
+
+@dataclasses.dataclass
+class Run:
+    role: str          # 'anneal', 'tapped' or 'compressed' (data/runs.csv)
+    stage: int
+    run_id: int
+    gamma: float
+    taps: Optional[int]        # the last seq
+    wall_s: Optional[float]    # finished_at - created_at
+    phi_j: Optional[float]
+    params: dict
+
+
+@dataclasses.dataclass
+class Sweep:
+    db: str
+    tapped: list       # State, by increasing Gamma
+    compressed: list   # State, by increasing phi
+    runs: list         # Run, in runs.csv order
+
+
+def estimate(row, stem):
+    ci = row[stem + "_ci"]
+    return Estimate(row[stem + "_mean"], 0.0 if ci is None else ci)
+
+
+def load(db, runs_csv, states_sql):
+    """The sweep from the database (one read-only connection) and its run list."""
+    with open(runs_csv, newline="") as f:
+        listed = [r for r in csv.DictReader(f) if r["run_id"]]
+    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    con.row_factory = sqlite3.Row
+    try:
+        con.execute("CREATE TEMP TABLE sel (role TEXT, stage INTEGER, run_id INTEGER, gamma REAL)")
+        con.executemany("INSERT INTO sel VALUES (?, ?, ?, ?)",
+                        [(r["role"], int(r["stage"]), int(r["run_id"]), float(r["gamma"]))
+                         for r in listed])
+        with open(states_sql) as f:
+            con.executescript(f.read())
+        halves = {}
+        for h in con.execute(
+                "SELECT p.state_kind, p.state_run, p.state_seq, p.part, p.phi_mean, p.phi_ci "
+                "FROM state_part_summary p JOIN sweep_states ss ON ss.role = p.state_kind AND "
+                "ss.state_run = p.state_run WHERE p.part > 0 AND p.analysis_id = "
+                "(SELECT max(analysis_id) FROM analyses) ORDER BY p.part"):
+            halves.setdefault((h["state_kind"], h["state_run"], h["state_seq"]), []).append(
+                estimate(h, "phi"))
+        states = {"tapped": [], "compressed": []}
+        for r in con.execute("SELECT * FROM states ORDER BY role, k"):
+            key = (r["state_kind"], r["state_run"], r["state_seq"])
+            states[r["role"]].append(State(
+                kind=r["role"], run=r["state_run"], seq=r["state_seq"], gamma=r["gamma"],
+                n=r["n"], runs=r["runs"], discard=r["discard"], n_capped=int(r["n_capped"]),
+                phi_min=r["phi_min"], phi_max=r["phi_max"],
+                values={stem: estimate(r, stem) for stem in STEMS},
+                halves=tuple(halves.get(key, ())) if len(halves.get(key, ())) == 2 else ()))
+        runs = []
+        for r in listed:
+            rid = int(r["run_id"])
+            row = con.execute(
+                "SELECT created_at, finished_at, phi_j, (SELECT max(seq) FROM snapshots s "
+                "WHERE s.run_id = r.run_id) AS taps FROM runs r WHERE run_id = ?",
+                (rid,)).fetchone()
+            wall = None
+            if row["finished_at"]:
+                t0, t1 = (datetime.datetime.fromisoformat(t.replace("Z", "+00:00"))
+                          for t in (row["created_at"], row["finished_at"]))
+                wall = (t1 - t0).total_seconds()
+            params = dict(con.execute("SELECT name, value FROM run_params WHERE run_id = ?",
+                                      (rid,)).fetchall())
+            runs.append(Run(role=r["role"], stage=int(r["stage"]), run_id=rid,
+                            gamma=float(r["gamma"]), taps=row["taps"], wall_s=wall,
+                            phi_j=row["phi_j"], params=params))
+    finally:
+        con.close()
+    return Sweep(db=db, tapped=states["tapped"], compressed=states["compressed"], runs=runs)
+
+
+# ---- analysis -----------------------------------------------------------------------------------
+
+@dataclasses.dataclass(frozen=True)
+class Cell:
+    """One descriptor of a comparison: a against b, (b - a)/|a|, and whether the CIs separate."""
+    name: str
+    a: Estimate
+    b: Estimate
+    rel: float
+    separate: bool
+
+
+@dataclasses.dataclass
+class Comparison:
+    label: str
+    how: str
+    cells: list        # Cell: phi first, then DESCRIPTORS
+
+
+@dataclasses.dataclass(frozen=True)
+class Check:
+    """The stationarity check of one tapped state (see stationarity())."""
+    status: str        # 'frozen', 'drifting' or 'steady'
+    drift: float       # phi: mean of the second half - mean of the first
+    spread: float      # phi: max - min over the kept taps
+    capped: int        # kept snapshots whose relaxation stopped at max_relax
+
+
+@dataclasses.dataclass
+class Analysis:
+    minimum: Optional[int]     # index into sweep.tapped of the interior phi minimum
+    key_test: list             # Comparison: each low-Gamma state against the high-Gamma branch
+    pairs: list                # Comparison: every two tapped states whose phi CIs overlap
+    checks: dict               # state run -> Check (states with two halves only)
+    rate: Optional[float]      # tapsim taps per second per process
 
 
 def phi_minimum(states):
     """Index of the state of lowest phi, if it is an interior point of the Gamma sweep."""
     if len(states) < 3:
         return None
-    m = min(range(len(states)), key=lambda i: float(states[i]["phi_mean"]))
+    m = min(range(len(states)), key=lambda i: states[i].values["phi"].mean)
     return m if 0 < m < len(states) - 1 else None
 
 
@@ -76,39 +213,36 @@ def partner(phi, high):
     """The high-Gamma branch at this phi: interpolated between the first two neighbouring states
     (by Gamma) that bracket it, else the state of closest phi. Returns (weights, how)."""
     for a, b in zip(high, high[1:]):
-        pa, pb = float(a["phi_mean"]), float(b["phi_mean"])
+        pa, pb = a.values["phi"].mean, b.values["phi"].mean
         if min(pa, pb) <= phi <= max(pa, pb) and pa != pb:
             t = (phi - pa) / (pb - pa)
-            return [(a, 1 - t), (b, t)], f"interpolated Γ {a['gamma']}–{b['gamma']}"
-    best = min(high, key=lambda s: abs(float(s["phi_mean"]) - phi))
-    return [(best, 1.0)], f"closest, Γ = {best['gamma']}"
+            return [(a, 1 - t), (b, t)], f"interpolated Γ {a.gamma:g}–{b.gamma:g}"
+    best = min(high, key=lambda s: abs(s.values["phi"].mean - phi))
+    return [(best, 1.0)], f"closest, Γ = {best.gamma:g}"
 
 
 def mix(weighted, stem):
     """Weighted mean and CI (CIs mixed linearly, a conservative bound for interpolation)."""
-    mean = sum(w * value(s, stem)[0] for s, w in weighted)
-    ci = sum(w * value(s, stem)[1] for s, w in weighted)
-    return mean, ci
+    return Estimate(sum(w * s.values[stem].mean for s, w in weighted),
+                    sum(w * s.values[stem].ci for s, w in weighted))
 
 
 def compare(state, weighted):
-    """Cells (name, a, ci_a, b, ci_b, relative difference, CIs separate) of phi and every
-    descriptor: `state` against the weighted mix of other states."""
+    """phi and every descriptor of `state` against the weighted mix of other states."""
     cells = []
-    for stem, name, _ in [("phi", "φ", 1)] + DESCRIPTORS:
-        a, ca = value(state, stem)
-        b, cb = mix(weighted, stem)
-        rel = (b - a) / abs(a) if a else float("nan")
-        cells.append((name, a, ca, b, cb, rel, abs(b - a) > ca + cb))
+    for stem, name in [("phi", "φ")] + DESCRIPTORS:
+        a, b = state.values[stem], mix(weighted, stem)
+        rel = (b.mean - a.mean) / abs(a.mean) if a.mean else float("nan")
+        cells.append(Cell(name, a, b, rel, abs(b.mean - a.mean) > a.ci + b.ci))
     return cells
 
 
 def key_test(states, m):
-    """Rows of the equal-phi comparison: each low-Gamma state against the high-Gamma branch."""
+    """Each low-Gamma state against the high-Gamma branch at its phi."""
     rows = []
     for s in states[:m]:
-        weighted, how = partner(float(s["phi_mean"]), states[m + 1:])
-        rows.append((f"Γ = {s['gamma']}", how, compare(s, weighted)))
+        weighted, how = partner(s.values["phi"].mean, states[m + 1:])
+        rows.append(Comparison(f"Γ = {s.gamma:g}", how, compare(s, weighted)))
     return rows
 
 
@@ -117,93 +251,76 @@ def equal_phi_pairs(states):
     rows = []
     for i, s in enumerate(states):
         for t in states[i + 1:]:
-            (a, ca), (b, cb) = value(s, "phi"), value(t, "phi")
-            if abs(b - a) <= ca + cb:
-                rows.append((f"Γ = {s['gamma']} vs {t['gamma']}", "", compare(s, [(t, 1.0)])))
+            a, b = s.values["phi"], t.values["phi"]
+            if abs(b.mean - a.mean) <= a.ci + b.ci:
+                rows.append(Comparison(f"Γ = {s.gamma:g} vs {t.gamma:g}", "",
+                                       compare(s, [(t, 1.0)])))
     return rows
+
+
+def stationarity(state):
+    """Whether a tapped state's kept taps look like a steady state: 'frozen' when phi moves by
+    less than FROZEN_SPREAD over them (the taps are too weak, the state is its start packing, not
+    a steady state), 'drifting' when the means of the first and second half differ by more than
+    the sum of their 95% CIs, else 'steady'. None for a state too short to split (n < 4)."""
+    if state.n < 4 or len(state.halves) != 2:
+        return None
+    first, second = state.halves
+    spread = state.phi_max - state.phi_min
+    status = ("frozen" if spread < FROZEN_SPREAD else
+              "drifting" if abs(second.mean - first.mean) > first.ci + second.ci else "steady")
+    return Check(status, second.mean - first.mean, spread, state.n_capped)
+
+
+def tap_rate(runs):
+    """Taps per second per process over the finished tapsim runs (anneal and measurement)."""
+    work = [(r.wall_s, r.taps) for r in runs
+            if r.role in ("anneal", "tapped") and r.wall_s is not None and r.taps]
+    wall = sum(w for w, _ in work)
+    return sum(t for _, t in work) / wall if wall > 0 else None
+
+
+def analyse(sweep):
+    m = phi_minimum(sweep.tapped)
+    checks = {s.run: c for s in sweep.tapped if (c := stationarity(s)) is not None}
+    return Analysis(minimum=m, key_test=key_test(sweep.tapped, m) if m is not None else [],
+                    pairs=equal_phi_pairs(sweep.tapped), checks=checks,
+                    rate=tap_rate(sweep.runs))
+
+
+# ---- rendering ----------------------------------------------------------------------------------
+
+def fmt(e, digits=4):
+    return f"{e.mean:.{digits}g} ± {e.ci:.2g}"
 
 
 def comparison_table(rows, first):
     if not rows:
         return "<p><em>none</em></p>"
-    head = "".join(f"<th>{html.escape(c[0])}</th>" for c in rows[0][2])
+    head = "".join(f"<th>{html.escape(c.name)}</th>" for c in rows[0].cells)
     body = []
-    for label, how, cells in rows:
+    for row in rows:
         tds = "".join(
-            f'<td class="{"sep" if sep else "ovl"}">{rel:+.1%}<br><small>{a:.4g}±{ca:.2g} vs '
-            f'{b:.4g}±{cb:.2g}</small></td>' for _, a, ca, b, cb, rel, sep in cells)
-        body.append(f"<tr><td>{html.escape(label)}<br><small>{html.escape(how)}</small></td>"
-                    f"{tds}</tr>")
+            f'<td class="{"sep" if c.separate else "ovl"}">{c.rel:+.1%}<br><small>'
+            f'{c.a.mean:.4g}±{c.a.ci:.2g} vs {c.b.mean:.4g}±{c.b.ci:.2g}</small></td>'
+            for c in row.cells)
+        body.append(f"<tr><td>{html.escape(row.label)}<br><small>{html.escape(row.how)}</small>"
+                    f"</td>{tds}</tr>")
     return f"<table><tr><th>{first}</th>{head}</tr>{''.join(body)}</table>"
 
 
-def ci95(xs):
-    n = len(xs)
-    if n < 2:
-        return sum(xs) / max(n, 1), 0.0
-    m = sum(xs) / n
-    return m, 1.96 * (sum((x - m) ** 2 for x in xs) / (n - 1) / n) ** 0.5
-
-
-# The stationarity check of one tapped state (see stationarity()); UNCHECKED for a state with
-# too few kept taps to check.
-Check = collections.namedtuple("Check", "status drift spread capped")
-UNCHECKED = Check("", 0.0, 0.0, 0)
-
-
-def stationarity(db, states, discard):
-    """Per tapped state, whether its kept taps look like a steady state: 'frozen' when phi
-    moves by less than 0.001 over them (a few times less than the tap-to-tap spread of packings
-    that rearrange: the taps are too weak, the state is its start packing, not a steady state), 'drifting' when the means of the first and second half differ by more
-    than the sum of their 95% CIs, else 'steady'; and how many kept snapshots are flagged as
-    not in equilibrium (relaxation stopped at max_relax). Returns {run_id: Check}."""
-    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
-    out = {}
-    for s in states:
-        rows = con.execute("SELECT phi, flags & 1 FROM snapshots WHERE run_id = ? AND seq > ? "
-                           "ORDER BY seq", (int(s["run_id"]), discard)).fetchall()
-        phis = [phi for phi, _ in rows]
-        if len(phis) < 4:
-            continue
-        (m1, c1), (m2, c2) = ci95(phis[:len(phis) // 2]), ci95(phis[len(phis) // 2:])
-        spread = max(phis) - min(phis)
-        status = ("frozen" if spread < 1e-3 else
-                  "drifting" if abs(m2 - m1) > c1 + c2 else "steady")
-        out[s["run_id"]] = Check(status, m2 - m1, spread, sum(capped for _, capped in rows))
-    con.close()
-    return out
-
-
-def run_times(db, run_ids):
-    """Wall time and tap rate of each finished run, from runs.created_at / finished_at."""
-    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
-    out = {}
-    for rid in run_ids:
-        row = con.execute(
-            "SELECT created_at, finished_at, (SELECT max(seq) FROM snapshots s WHERE s.run_id = "
-            "r.run_id) FROM runs r WHERE run_id = ?", (rid,)).fetchone()
-        if row and row[1]:
-            t0, t1 = (datetime.datetime.fromisoformat(t.replace("Z", "+00:00")) for t in row[:2])
-            out[rid] = ((t1 - t0).total_seconds(), row[2])
-    con.close()
-    return out
-
-
-def tap_model(db, run_ids):
+def tap_model(runs):
     """One sentence on the tap and the bed of the tapsim runs, from their stored parameters."""
-    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
-    marks = ",".join("?" * len(run_ids))
+    tapsim = [r for r in runs if r.role in ("anneal", "tapped")]
     values = {}
-    for name, value in con.execute(
-            f"SELECT DISTINCT name, value FROM run_params WHERE run_id IN ({marks}) AND name IN "
-            "('nu', 'n', 'width', 'mu', 'polydispersity') ORDER BY value", run_ids):
-        values.setdefault(name, []).append(value)
-    con.close()
+    for name in ("nu", "n", "width", "mu", "polydispersity"):
+        found = sorted({r.params[name] for r in tapsim if name in r.params})
+        if found:
+            values[name] = found
     if "nu" not in values:
         return ""
-    nus = [float(v) for v in values["nu"]]
     taps = " and ".join(f"ν = {nu:g} √(g/d) (2πν = {2 * math.pi * nu:.4g}, lasting "
-                        f"{0.5 / nu:.3g} √(d/g))" for nu in nus)
+                        f"{0.5 / nu:.3g} √(d/g))" for nu in sorted(float(v) for v in values["nu"]))
     bed = ", ".join(f"{label} {' / '.join(values[name])}" for name, label in
                     (("n", "N ="), ("width", "width"), ("mu", "μ ="),
                      ("polydispersity", "polydispersity")) if name in values)
@@ -221,21 +338,23 @@ def figure_html(figures, name, caption):
             f"<figcaption>{html.escape(caption)}</figcaption></figure>")
 
 
-def state_table(states, title, key, stat=None):
-    head = "".join(f"<th>{html.escape(n)}</th>" for _, n, _ in DESCRIPTORS)
-    if stat is not None:
-        head += "<th>φ: 2nd − 1st half</th><th>φ range</th><th>kept taps</th><th>capped</th>"
+def state_table(states, title, checks=None):
+    tapped = checks is not None
+    head = "".join(f"<th>{html.escape(n)}</th>" for _, n in DESCRIPTORS)
+    if tapped:
+        head += "<th>φ: 2nd − 1st half</th><th>φ range</th><th>status</th><th>capped</th>"
     rows = []
     for s in states:
-        cells = "".join(f"<td>{fmt(*value(s, c))}</td>" for c, _, _ in DESCRIPTORS)
-        if stat is not None:
-            c = stat.get(s["run_id"], UNCHECKED)
+        cells = "".join(f"<td>{fmt(s.values[c])}</td>" for c, _ in DESCRIPTORS)
+        if tapped:
+            c = checks.get(s.run)
             cells += (f"<td>{c.drift:+.2g}</td><td>{c.spread:.2g}</td><td>{c.status}</td>"
-                      f"<td>{c.capped}</td>")
-        rows.append(f"<tr><td>{html.escape(s[key] or '')}</td><td>{s['n']}</td>"
-                    f"<td>{fmt(*value(s, 'phi'), digits=5)}</td>{cells}</tr>")
-    return (f"<h2>{title}</h2><table><tr><th>{'Γ' if key == 'gamma' else 'seq'}</th><th>n</th>"
-            f"<th>φ</th>{head}</tr>{''.join(rows)}</table>")
+                      f"<td>{c.capped}</td>" if c else "<td></td>" * 3 + f"<td>{s.n_capped}</td>")
+        key = f"{s.gamma:g}" if tapped else f"{s.seq}"
+        rows.append(f"<tr><td>{key}</td><td>{s.n}</td><td>{fmt(s.values['phi'], digits=5)}</td>"
+                    f"{cells}</tr>")
+    return (f"<h2>{title}</h2><table><tr><th>{'Γ' if tapped else 'requested φ no.'}</th>"
+            f"<th>n</th><th>φ</th>{head}</tr>{''.join(rows)}</table>")
 
 
 LEGEND = ("A cell is the relative difference (second − first)/|first|; <span class=\"sep\">"
@@ -244,29 +363,28 @@ LEGEND = ("A cell is the relative difference (second − first)/|first|; <span c
           "should overlap.")
 
 
-def key_test_html(states, m):
+def key_test_html(sweep, analysis):
     pairs = ("<h3>Pairs of states at equal φ anywhere in the sweep</h3><p>Every two tapped "
              "states at different Γ whose φ CIs overlap: the paper's question (are states of "
              "equal φ reached with different Γ the same?) without the minimum. " + LEGEND +
-             "</p>" + comparison_table(equal_phi_pairs(states), "states"))
-    if m is None:
+             "</p>" + comparison_table(analysis.pairs, "states"))
+    if analysis.minimum is None:
         return ("<p><strong>No interior φ minimum in this sweep</strong> (the lowest φ is at an "
                 "end of the Γ range, or there are fewer than three states): there are no two "
                 "branches to compare.</p>" + pairs)
-    mins = states[m]
-    return (f"<p>φ has its minimum at <strong>Γ = {mins['gamma']}</strong> (φ = "
-            f"{fmt(*value(mins, 'phi'), digits=5)}). Each state of the low-Γ branch is compared "
+    mins = sweep.tapped[analysis.minimum]
+    return (f"<p>φ has its minimum at <strong>Γ = {mins.gamma:g}</strong> (φ = "
+            f"{fmt(mins.values['phi'], digits=5)}). Each state of the low-Γ branch is compared "
             "with the high-Γ branch at the same φ (interpolated linearly between the two "
             "neighbouring high-Γ states that bracket its φ, else the closest one). " + LEGEND +
-            "</p>" + comparison_table(key_test(states, m), "low-Γ state") + pairs)
+            "</p>" + comparison_table(analysis.key_test, "low-Γ state") + pairs)
 
 
-def capped_note(states, stat):
-    capped = [(s["gamma"], stat[s["run_id"]].capped) for s in states
-              if stat.get(s["run_id"], UNCHECKED).capped]
+def capped_note(states):
+    capped = [(s.gamma, s.n_capped) for s in states if s.n_capped]
     if not capped:
         return ""
-    listed = ", ".join(f"Γ = {g}: {n}" for g, n in capped)
+    listed = ", ".join(f"Γ = {g:g}: {n}" for g, n in capped)
     return ("<p class=\"warn\"><strong>Relaxation capped:</strong> " + html.escape(listed) +
             " of the kept snapshots stopped at tapsim's <code>max_relax</code> with some grains "
             "still moving faster than <code>v_tol</code> (<code>snapshots.flags &amp; 1</code>). "
@@ -274,12 +392,12 @@ def capped_note(states, stat):
             "freely in a cavity leave the load-bearing network unchanged).</p>")
 
 
-def stationarity_note(states, stat):
-    bad = [(s["gamma"], stat[s["run_id"]].status) for s in states
-           if s["run_id"] in stat and stat[s["run_id"]].status != "steady"]
+def stationarity_note(states, checks):
+    bad = [(s.gamma, checks[s.run].status) for s in states
+           if s.run in checks and checks[s.run].status != "steady"]
     if not bad:
         return "<p>Every tapped state passes the stationarity check (table below).</p>"
-    listed = ", ".join(f"Γ = {g} ({st})" for g, st in bad)
+    listed = ", ".join(f"Γ = {g:g} ({st})" for g, st in bad)
     return ("<p class=\"warn\"><strong>Not steady:</strong> " + html.escape(listed) + ". "
             "<em>frozen</em>: φ moved by less than 0.001 over the kept taps, the taps are too "
             "weak to rearrange the packing, so its φ is that of its start packing (the anneal's "
@@ -289,45 +407,33 @@ def stationarity_note(states, stat):
             "(the minimum, the pairs) are about the protocol, not the steady states.</p>")
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    for name in ("--preset", "--db", "--data", "--figures", "-o"):
-        p.add_argument(name, required=True)
-    p.add_argument("--discard", type=int, required=True)
-    args = p.parse_args()
+def stdout_summary(preset, sweep, analysis):
+    discards = sorted({s.discard for s in sweep.tapped})
+    lines = [f"{preset}: phi per Gamma (taps after the first "
+             f"{' / '.join(str(d) for d in discards)}; mean ± 95% CI)"]
+    for i, s in enumerate(sweep.tapped):
+        mark = "  <- minimum" if i == analysis.minimum else ""
+        c = analysis.checks.get(s.run)
+        lines.append(f"  Gamma {s.gamma:6g}  n {s.n:4d}  phi {fmt(s.values['phi'], digits=5)}  "
+                     f"{c.status if c else ''}{mark}"
+                     + (f"  (relaxation capped in {s.n_capped} kept taps)" if s.n_capped else ""))
+    if analysis.minimum is None:
+        lines.append("  no interior minimum of phi in this sweep")
+    for row in analysis.pairs:
+        shown = ", ".join(f"{c.name} {c.rel:+.1%}{'*' if c.separate else ''}" for c in row.cells
+                          if c.name in ("⟨k⟩", "⟨l⟩", "D", "triangles", "hexagons"))
+        lines.append(f"  equal phi, {row.label}: {shown}  (* = 95% CIs separate)")
+    return "\n".join(lines)
 
-    tapped = read_csv(os.path.join(args.data, "tapped.csv"))
-    compressed = read_csv(os.path.join(args.data, "compressed.csv"))
-    runs = read_csv(os.path.join(args.data, "runs.csv"))
-    m = phi_minimum(tapped)
-    stat = stationarity(args.db, tapped, args.discard)
-    times = run_times(args.db, [int(r["run_id"]) for r in runs if r["run_id"]])
 
-    print(f"{args.preset}: phi per Gamma (taps after the first {args.discard}; mean ± 95% CI)")
-    for s in tapped:
-        mark = "  <- minimum" if m is not None and s is tapped[m] else ""
-        c = stat.get(s["run_id"], UNCHECKED)
-        print(f"  Gamma {float(s['gamma']):6g}  n {int(s['n']):4d}  phi "
-              f"{fmt(*value(s, 'phi'), digits=5)}  {c.status}{mark}"
-              + (f"  (relaxation capped in {c.capped} kept taps)" if c.capped else ""))
-    if m is None:
-        print("  no interior minimum of phi in this sweep")
-    for label, _, cells in equal_phi_pairs(tapped):
-        shown = ", ".join(f"{n} {rel:+.1%}{'*' if sep else ''}" for n, _, _, _, _, rel, sep in cells
-                          if n in ("⟨k⟩", "⟨l⟩", "D", "triangles", "hexagons"))
-        print(f"  equal phi, {label}: {shown}  (* = 95% CIs separate)")
-
+def report_html(preset, sweep, analysis, figures):
+    discards = " / ".join(str(d) for d in sorted({s.discard for s in sweep.tapped}))
     run_rows = "".join(
-        f"<tr><td>{r['role']}</td><td>{r['stage'] if r['role'] == 'anneal' else ''}</td>"
-        f"<td>{r['run_id']}</td><td>{r['gamma'] if r['role'] != 'compressed' else ''}</td>"
-        + (f"<td>{times[int(r['run_id'])][1]}</td><td>{times[int(r['run_id'])][0]:.0f}</td>"
-           if int(r["run_id"]) in times else "<td></td><td></td>") + "</tr>"
-        for r in runs if r["run_id"])
-    tapped_work = [times[int(r["run_id"])] for r in runs
-                   if r["role"] in ("anneal", "tapped") and int(r["run_id"]) in times]
-    rate = (sum(t for _, t in tapped_work) / sum(s for s, _ in tapped_work)
-            if tapped_work and sum(s for s, _ in tapped_work) > 0 else None)
-
+        f"<tr><td>{r.role}</td><td>{r.stage if r.role == 'anneal' else ''}</td>"
+        f"<td>{r.run_id}</td><td>{f'{r.gamma:g}' if r.role != 'compressed' else ''}</td>"
+        + (f"<td>{r.taps}</td><td>{r.wall_s:.0f}</td>" if r.wall_s is not None
+           else "<td></td><td></td>") + "</tr>"
+        for r in sweep.runs)
     style = ("body{font-family:sans-serif;max-width:1400px;margin:auto;padding:1em}"
              "table{border-collapse:collapse;font-size:85%;margin:1em 0}"
              "td,th{border:1px solid #ccc;padding:3px 6px;text-align:right}"
@@ -335,44 +441,53 @@ def main():
              ".sep{background:#c8f0c8}.ovl{background:#eee}.warn{background:#fff3cd;padding:.5em}")
     parts = [
         f"<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>granular-networks: "
-        f"{args.preset}</title><style>{style}</style></head><body>",
-        f"<h1>Tapped granular packings as complex networks: preset “{args.preset}”</h1>",
+        f"{preset}</title><style>{style}</style></head><body>",
+        f"<h1>Tapped granular packings as complex networks: preset “{preset}”</h1>",
         f"<p>Generated {datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M} UTC from "
-        f"<code>{html.escape(os.path.abspath(args.db))}</code>. Steady state: the taps after the "
-        f"first {args.discard} of each measurement run; mean ± 95% confidence interval "
-        "(1.96 s/√n over the snapshots, which are correlated from tap to tap: the true "
-        "uncertainty is larger).</p>",
-        tap_model(args.db, [int(r["run_id"]) for r in runs
-                            if r["run_id"] and r["role"] in ("anneal", "tapped")]),
-        "<h2>Key test: equal φ on the two sides of the minimum</h2>", key_test_html(tapped, m),
-        stationarity_note(tapped, stat), capped_note(tapped, stat),
-        state_table(tapped, "Tapped states", "gamma", stat),
+        f"<code>{html.escape(os.path.abspath(sweep.db))}</code>. Steady state: the taps after the "
+        f"first {discards} of each measurement run; a compressed state pools the packings of one "
+        "requested φ over the compress seeds. Mean ± 95% confidence interval (1.96 s/√n over the "
+        "state's snapshots, which are correlated from tap to tap: the true uncertainty is "
+        "larger).</p>",
+        tap_model(sweep.runs),
+        "<h2>Key test: equal φ on the two sides of the minimum</h2>",
+        key_test_html(sweep, analysis),
+        stationarity_note(sweep.tapped, analysis.checks), capped_note(sweep.tapped),
+        state_table(sweep.tapped, "Tapped states", analysis.checks),
     ]
-    if compressed:
-        parts.append(state_table(compressed, "Compressed states", "state_seq"))
-        con = sqlite3.connect(f"file:{args.db}?mode=ro", uri=True)
-        for rid in sorted({s["run_id"] for s in compressed}):
-            phi_j, mu = con.execute(
-                "SELECT phi_j, (SELECT value FROM run_params p WHERE p.run_id = r.run_id AND "
-                "p.name = 'mu') FROM runs r WHERE run_id = ?", (int(rid),)).fetchone()
-            parts.append(f"<p>Compress run {rid} (μ = {mu}): jamming point φ_J = "
-                         f"{phi_j if phi_j is None else f'{phi_j:.4f}'}; one snapshot per "
-                         "requested φ (n = 1, so no CI).</p>")
-        con.close()
+    if sweep.compressed:
+        parts.append(state_table(sweep.compressed, "Compressed states"))
+        for r in sweep.runs:
+            if r.role == "compressed":
+                phi_j = "none (not jammed)" if r.phi_j is None else f"{r.phi_j:.4f}"
+                parts.append(f"<p>Compress run {r.run_id} (μ = {r.params.get('mu')}): jamming "
+                             f"point φ_J = {phi_j}.</p>")
     else:
-        parts.append("<p>No compressed run in this sweep (compress is not built in this tree).</p>")
+        parts.append("<p>No compressed run in this sweep (COMPRESS_SEEDS is empty).</p>")
     parts.append("<h2>Figures</h2>")
-    parts += [figure_html(args.figures, n, c) for n, c in FIGURES]
+    parts += [figure_html(figures, n, c) for n, c in FIGURES]
     parts.append("<h2>Runs</h2><p>The annealing chain (each stage from the last packing of the "
                  "one before), the measurement runs (each from the anneal's last packing) and "
-                 "the compressed run. Wall time from the database (a resumed run counts from its "
-                 "first start).</p><table><tr><th>role</th><th>stage</th><th>run</th><th>Γ</th>"
-                 f"<th>taps</th><th>wall s</th></tr>{run_rows}</table>")
-    if rate:
-        parts.append(f"<p>Measured tapsim rate: {rate:.2f} taps per second per process.</p>")
+                 "the compressed runs. Wall time from the database (a resumed run counts from "
+                 "its first start).</p><table><tr><th>role</th><th>stage</th><th>run</th>"
+                 f"<th>Γ</th><th>taps</th><th>wall s</th></tr>{run_rows}</table>")
+    if analysis.rate:
+        parts.append(f"<p>Measured tapsim rate: {analysis.rate:.2f} taps per second per "
+                     "process.</p>")
     parts.append("</body></html>")
+    return "\n".join(parts)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    for name in ("--preset", "--db", "--runs", "--states-sql", "--figures", "-o"):
+        p.add_argument(name, required=True)
+    args = p.parse_args()
+    sweep = load(args.db, args.runs, args.states_sql)
+    analysis = analyse(sweep)
+    print(stdout_summary(args.preset, sweep, analysis))
     with open(args.o, "w") as f:
-        f.write("\n".join(parts))
+        f.write(report_html(args.preset, sweep, analysis, args.figures))
 
 
 if __name__ == "__main__":

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # CTest pipeline_tiny: runs the tiny preset (a few taps, two Gamma, 48 grains; two small
-# compressed runs when compress is built) through tapsim, compress, netan, SQL, gnuplot and the
-# report, then checks that every figure and the report exist and are not empty, that the summary
-# has one row per state, and that running make again does nothing; then interrupts a second
+# compressed runs) through tapsim, compress, netan, SQL, gnuplot and the report, then checks
+# that every figure and the report exist and are not empty, that the summary has one row per
+# state and every consumer the same numbers per state (tests/pipeline/tiny_states_check.py),
+# and that running make again does nothing; then interrupts a second
 # sweep while it measures and checks that re-running make resumes it without redoing anything.
 # Usage: test-tiny.sh BUILD_DIR RESULTS_DIR
 set -euo pipefail
@@ -27,7 +28,7 @@ done
 [ -s "$out/report.html" ] || fail "missing or empty report.html"
 grep -q 'data:image/svg+xml;base64,' "$out/report.html" || fail "report.html inlines no figure"
 
-# One summary row per state: the two tapped Gamma, and one per requested phi of compress.
+# One state per tapped Gamma and one per requested phi of compress (pooled over the seeds).
 gammas=$(preset_value GAMMAS)
 tapped_rows=$(($(wc -l < "$out/data/tapped.csv") - 1))
 [ "$tapped_rows" -eq "$(wc -w <<< "$gammas")" ] || fail "tapped.csv has $tapped_rows rows for Gamma = $gammas"
@@ -38,19 +39,14 @@ if [ -n "$nu" ]; then
                (SELECT 1 FROM run_params p WHERE p.run_id = r.run_id AND p.name = 'nu' AND p.value = '$nu')")
   [ "$other_nu" -eq 0 ] || fail "$other_nu tapsim runs without the preset's nu = $nu"
 fi
-# The compressed packings: one summary row per requested phi and seed; the figures' data pool
-# the seeds, one state per phi with one snapshot per seed.
-if [ -x "$build/apps/compress/compress" ]; then
-  seeds=$(preset_value COMPRESS_SEEDS)
-  n_seeds=$(wc -w <<< "$seeds")
-  [ "$(($(wc -l < "$out/data/compressed.csv") - 1))" -eq $((2 * n_seeds)) ] ||
-    fail "compressed.csv: want 2 phi x $n_seeds seeds rows"
-  pooled=$(python3 -c 'import csv, sys
-print("\n".join(sorted({r["k"] + ":" + r["n"] for r in csv.DictReader(open(sys.argv[1]))
-                         if r["role"] == "compressed"})))' "$out/data/force_histograms.csv")
-  [ "$pooled" = "$(printf '0:%s\n1:%s' "$n_seeds" "$n_seeds")" ] ||
-    fail "force_histograms.csv: want 2 compressed states of $n_seeds packings, got: $pooled"
-fi
+phis=$(preset_value COMPRESS_PHIS)
+compressed_rows=$(($(wc -l < "$out/data/compressed.csv") - 1))
+[ "$compressed_rows" -eq "$(wc -w <<< "${phis//,/ }")" ] || fail "compressed.csv has $compressed_rows rows for phi = $phis"
+# Every consumer shows the same states: report.html, netan summary and the SQL data files (n,
+# mean and CI per state, the compressed seeds pooled alike), and the report's phi against the
+# raw snapshots.
+python3 "$here/../tests/pipeline/tiny_states_check.py" "$out" "$(preset_value DISCARD)" \
+  "$(wc -w <<< "$(preset_value COMPRESS_SEEDS)")" || fail "the consumers disagree on the states"
 
 # Nothing to do the second time: make -q says up to date, and a real run changes no file.
 "${mk[@]}" -q "$out/report.html" || fail "make -q: the report is not up to date after a full run"

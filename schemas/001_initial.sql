@@ -1,6 +1,7 @@
 -- granular-networks results database, schema version 1.
--- Applied by gn::store (libs/store/src/schema.cpp) inside one transaction; the store then
--- sets PRAGMA user_version = 1. Units: d (grain diameter), m (grain mass), sqrt(d/g).
+-- Applied by gn::store (Database::open_checked in libs/store/src/database.cpp, from the copy of
+-- schemas/*.sql that libs/store/CMakeLists.txt compiles in) inside one transaction; the store
+-- then sets PRAGMA user_version = 1. Units: d (grain diameter), m (grain mass), sqrt(d/g).
 
 -- One simulation run of a tool.
 CREATE TABLE runs (

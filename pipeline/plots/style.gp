@@ -10,10 +10,8 @@ set style data linespoints
 set pointsize 0.8
 set bars small
 
-tapped = data.'/tapped.csv'        # netan summary, one row per tapped state, increasing Gamma
-compressed = data.'/compressed.csv'
-sgn = 1                            # -1 plots -q (sigma_trace.gp)
-mean(q) = sgn * column(q.'_mean')
+tapped = data.'/tapped.csv'        # sql/tapped.sql: one row per tapped state, increasing Gamma
+mean(q) = column(q.'_mean')
 ci(q) = column(q.'_ci')
 
 # States of a long-form CSV (role,k,label,...): the k of a role present in it ("0 1 3"; a state

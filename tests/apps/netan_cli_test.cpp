@@ -423,11 +423,14 @@ INSTANTIATE_TEST_SUITE_P(
 INSTANTIATE_TEST_SUITE_P(
     Summary, NetanBadInput,
     ::testing::Values(BadInput{{"summary", "--db", "DB", "--analysis", "7"}, "analysis 7"},
-                      BadInput{{"summary", "--db", "DB", "--discard", "-1"}, "--discard"},
-                      BadInput{{"summary", "--db", "DB", "--discard-fraction", "1"}, "fraction"},
-                      BadInput{
-                          {"summary", "--db", "DB", "--discard", "2", "--discard-fraction", "0.3"},
-                          "exclude"}));
+                      BadInput{{"summary", "--db", "DB", "--discard", "2"}, "discard"}));
+
+INSTANTIATE_TEST_SUITE_P(
+    Transient, NetanBadInput,
+    ::testing::Values(BadInput{{"transient", "--db", "DB", "--discard", "-1"}, "--discard"},
+                      BadInput{{"transient", "--db", "DB"}, "discard"},
+                      BadInput{{"transient", "--db", "DB", "--discard", "2", "--run", "99"},
+                               "run 99"}));
 
 INSTANTIATE_TEST_SUITE_P(
     Export, NetanBadInput,
@@ -494,16 +497,24 @@ std::vector<std::map<std::string, std::string>> parse_csv(const std::string& tex
 TEST_F(NetanDb, SummaryMeansAndIntervalsMatchTheStoredRows) {
   const std::string db = copy_of_bed();
   ASSERT_EQ(netan(dir_, {"analyze", "--db", db, "-q"}).exit_code, 0);
-  auto r = netan(dir_, {"summary", "--db", db, "--csv", "--discard", "2"});
+  // Without a recorded transient a run's first 500 taps are its transient: no state here.
+  auto r = netan(dir_, {"summary", "--db", db, "--csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(parse_csv(r.out).empty()) << r.out;
+
+  ASSERT_EQ(netan(dir_, {"transient", "--db", db, "--discard", "2"}).exit_code, 0);
+  r = netan(dir_, {"summary", "--db", db, "--csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = parse_csv(r.out);
   ASSERT_EQ(rows.size(), 1u) << r.out;
   const auto& row = rows[0];
-  EXPECT_EQ(row.at("run_id"), "1");
+  EXPECT_EQ(row.at("state_kind"), "tapped");
+  EXPECT_EQ(row.at("state_run"), "1");
   EXPECT_EQ(row.at("gamma"), "4");
+  EXPECT_EQ(row.at("discard"), "2");
   EXPECT_EQ(row.at("n"), "6");  // taps 3..8
   EXPECT_EQ(row.at("first_seq"), "3");
-
+  EXPECT_EQ(row.at("last_seq"), "8");
   // The same statistics computed here from the stored rows.
   store::Database d(db, store::OpenMode::ReadOnly);
   store::Statement st(d,
@@ -513,7 +524,7 @@ TEST_F(NetanDb, SummaryMeansAndIntervalsMatchTheStoredRows) {
                       " (SELECT total(count) FROM polygon_counts p WHERE p.snapshot_id ="
                       " m.snapshot_id AND p.analysis_id = 1 AND p.fstar = -1 AND p.sides >= 8)"
                       " FROM network_metrics m JOIN snapshots s USING (snapshot_id)"
-                      " WHERE m.analysis_id = 1 AND s.seq > 2");
+                      " WHERE m.analysis_id = 1 AND s.seq > 2 ORDER BY s.seq");
   const std::vector<std::string> names = {"phi",         "mean_degree", "mean_path", "diameter",
                                           "sigma_trace", "n4",          "n8plus"};
   std::vector<std::vector<double>> values(names.size());
@@ -532,18 +543,30 @@ TEST_F(NetanDb, SummaryMeansAndIntervalsMatchTheStoredRows) {
     EXPECT_NEAR(std::stod(row.at(names[q] + "_ci")), ci, tol) << names[q];
   }
 
-  // Default: the first half of the 8 taps is the transient; the SQL view agrees.
+  // The halves for the stationarity check: taps 3..5 and 6..8, each with its own mean.
+  store::Statement halves(d,
+                          "SELECT part, n, first_seq, last_seq, phi_mean FROM state_part_summary"
+                          " WHERE analysis_id = 1 AND part > 0 ORDER BY part");
+  for (int part = 1; part <= 2; ++part) {
+    ASSERT_TRUE(halves.step());
+    EXPECT_EQ(halves.column_int(0), part);
+    EXPECT_EQ(halves.column_int(1), 3);
+    EXPECT_EQ(halves.column_int(2), 3 * part);
+    EXPECT_EQ(halves.column_int(3), 3 * part + 2);
+    const double mean =
+        (values[0][3 * part - 3] + values[0][3 * part - 2] + values[0][3 * part - 1]) / 3.0;
+    EXPECT_NEAR(halves.column_double(4), mean, 1e-12);
+  }
+  EXPECT_FALSE(halves.step());
+
+  // A new transient replaces the old one: taps 6..8.
+  ASSERT_EQ(netan(dir_, {"transient", "--db", db, "--discard", "5", "--run", "1"}).exit_code, 0);
   r = netan(dir_, {"summary", "--db", db, "--csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto half = parse_csv(r.out);
-  ASSERT_EQ(half.size(), 1u);
-  EXPECT_EQ(half[0].at("n"), "4");
-  EXPECT_EQ(half[0].at("first_seq"), "5");
-  store::Statement view(d, "SELECT n, phi_mean, k_mean FROM state_summary WHERE analysis_id = 1");
-  ASSERT_TRUE(view.step());
-  EXPECT_EQ(view.column_int(0), 4);
-  EXPECT_NEAR(view.column_double(1), std::stod(half[0].at("phi_mean")), 1e-12);
-  EXPECT_NEAR(view.column_double(2), std::stod(half[0].at("mean_degree_mean")), 1e-12);
+  const auto shorter = parse_csv(r.out);
+  ASSERT_EQ(shorter.size(), 1u) << r.out;
+  EXPECT_EQ(shorter[0].at("n"), "3");
+  EXPECT_EQ(shorter[0].at("first_seq"), "6");
 
   // The table names the analysis and every quantity.
   r = netan(dir_, {"summary", "--db", db});

@@ -125,6 +125,14 @@ Params RunStore::params(std::int64_t run_id) {
   return out;
 }
 
+void RunStore::set_transient(std::int64_t run_id, std::int64_t discard) {
+  Statement st(db_,
+               "INSERT INTO transients (run_id, discard) VALUES (?, ?)"
+               " ON CONFLICT (run_id) DO UPDATE SET discard = excluded.discard");
+  st.bind(1, run_id).bind(2, discard);
+  st.run();
+}
+
 void RunStore::claim(std::int64_t run_id) {
   Transaction tx(db_);
   const auto run = get(run_id);

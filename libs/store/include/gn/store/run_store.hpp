@@ -47,6 +47,9 @@ class RunStore {
   /// another live process on this host still owns it.
   void claim(std::int64_t run_id);
   void mark_finished(std::int64_t run_id);
+  /// Records the transient of a tapsim run: its snapshots with seq <= discard are not part of its
+  /// state (the `transients` table, schemas/004_states.sql); replaces an earlier value.
+  void set_transient(std::int64_t run_id, std::int64_t discard);
 
  private:
   Database& db_;

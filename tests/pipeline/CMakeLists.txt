@@ -1,0 +1,7 @@
+# Python unit tests of the pipeline's analysis and of the schema's state views (standard
+# library only; seconds).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(name report_test state_views_test)
+  add_test(NAME pipeline.${name}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py -v)
+endforeach()

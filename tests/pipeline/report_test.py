@@ -1,0 +1,115 @@
+#!/usr/bin/env python3
+"""Unit tests of pipeline/report.py's analysis (the equal-phi key test and the stationarity
+check) on small synthetic states whose answers are worked out by hand in the comments."""
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                "pipeline"))
+import report  # noqa: E402
+from report import Estimate  # noqa: E402
+
+
+def state(gamma, phi, n3=(0.0, 0.0), n4=(0.0, 0.0), n=10, halves=(), phi_range=(0.0, 0.01),
+          capped=0):
+    """A tapped state with phi = (mean, ci), the given triangles and squares, the rest 0."""
+    values = {stem: Estimate(0.0, 0.0) for stem in report.STEMS}
+    values.update(phi=Estimate(*phi), n3=Estimate(*n3), n4=Estimate(*n4))
+    return report.State(kind="tapped", run=int(gamma * 10), seq=0, gamma=gamma, n=n, runs=1,
+                        discard=5, n_capped=capped, phi_min=phi_range[0],
+                        phi_max=phi_range[1], values=values,
+                        halves=tuple(Estimate(*h) for h in halves))
+
+
+# phi falls from Gamma = 1 to a minimum at Gamma = 4 and rises again.
+SWEEP = [
+    state(1, (0.86, 0.002)),
+    state(2, (0.82, 0.002), n3=(8, 1), n4=(10, 1)),
+    state(4, (0.80, 0.002)),
+    state(6, (0.81, 0.002), n3=(10, 1), n4=(10.5, 0.5)),
+    state(10, (0.85, 0.002), n3=(14, 3), n4=(12.5, 0.5)),
+]
+
+
+class KeyTest(unittest.TestCase):
+    def test_minimum_is_the_interior_state_of_lowest_phi(self):
+        self.assertEqual(report.phi_minimum(SWEEP), 2)
+        # At an end of the sweep, or with fewer than three states, there is no minimum.
+        self.assertIsNone(report.phi_minimum(SWEEP[2:]))
+        self.assertIsNone(report.phi_minimum(SWEEP[:2]))
+
+    def test_interpolation_weights_between_the_bracketing_states(self):
+        # phi = 0.82 lies between Gamma = 6 (0.81) and 10 (0.85): t = 0.01 / 0.04 = 0.25.
+        weighted, how = report.partner(0.82, SWEEP[3:])
+        self.assertEqual([s.gamma for s, _ in weighted], [6, 10])
+        self.assertAlmostEqual(weighted[0][1], 0.75, places=12)
+        self.assertAlmostEqual(weighted[1][1], 0.25, places=12)
+        self.assertEqual(how, "interpolated Γ 6–10")
+        # phi = 0.86 is outside the branch: the closest state, Gamma = 10.
+        weighted, how = report.partner(0.86, SWEEP[3:])
+        self.assertEqual([(s.gamma, w) for s, w in weighted], [(10, 1.0)])
+        self.assertEqual(how, "closest, Γ = 10")
+
+    def test_relative_differences_and_ci_separation(self):
+        rows = report.key_test(SWEEP, 2)
+        self.assertEqual([r.label for r in rows], ["Γ = 1", "Γ = 2"])
+        cells = {c.name: c for c in rows[1].cells}
+        # triangles: branch 0.75 * 10 + 0.25 * 14 = 11, CI 0.75 * 1 + 0.25 * 3 = 1.5;
+        # (11 - 8) / 8 = +37.5%; |11 - 8| = 3 > 1 + 1.5: the CIs separate.
+        t = cells["triangles"]
+        self.assertAlmostEqual(t.b.mean, 11.0, places=12)
+        self.assertAlmostEqual(t.b.ci, 1.5, places=12)
+        self.assertAlmostEqual(t.rel, 0.375, places=12)
+        self.assertTrue(t.separate)
+        # squares: branch 0.75 * 10.5 + 0.25 * 12.5 = 11 ± 0.5 against 10 ± 1: +10%, and
+        # |11 - 10| = 1 < 1 + 0.5: they overlap.
+        q = cells["squares"]
+        self.assertAlmostEqual(q.b.mean, 11.0, places=12)
+        self.assertAlmostEqual(q.rel, 0.1, places=12)
+        self.assertFalse(q.separate)
+        # phi itself: the branch at 0.75 * 0.81 + 0.25 * 0.85 = 0.82, the pairing overlaps.
+        self.assertAlmostEqual(cells["φ"].b.mean, 0.82, places=12)
+        self.assertFalse(cells["φ"].separate)
+
+    def test_equal_phi_pairs_are_the_overlapping_cis(self):
+        # In SWEEP no two phi CIs overlap (closest: 2 vs 6, |0.82 - 0.81| = 0.01 > 0.004).
+        # With Gamma = 6 at 0.815 ± 0.004: 2 vs 6 overlap (0.005 <= 0.002 + 0.004); 4 vs 6 do
+        # not (0.015 > 0.006), nor 1 vs 10 (0.01 > 0.004).
+        sweep = SWEEP[:3] + [state(6, (0.815, 0.004))] + SWEEP[4:]
+        self.assertEqual([r.label for r in report.equal_phi_pairs(sweep)], ["Γ = 2 vs 6"])
+        self.assertEqual(report.equal_phi_pairs(SWEEP), [])
+
+
+class Stationarity(unittest.TestCase):
+    def test_verdicts(self):
+        # phi moves by 0.0005 < 0.001 over the kept taps: frozen, whatever the halves say.
+        frozen = state(1, (0.86, 0.0), halves=((0.8600, 0.0), (0.8605, 0.0)),
+                       phi_range=(0.8600, 0.8605))
+        self.assertEqual(report.stationarity(frozen).status, "frozen")
+        # Halves 0.80 ± 0.002 and 0.81 ± 0.002: 0.01 > 0.004, drifting by +0.01.
+        drifting = state(4, (0.805, 0.002), halves=((0.80, 0.002), (0.81, 0.002)),
+                         phi_range=(0.79, 0.82), capped=2)
+        check = report.stationarity(drifting)
+        self.assertEqual(check.status, "drifting")
+        self.assertAlmostEqual(check.drift, 0.01, places=12)
+        self.assertAlmostEqual(check.spread, 0.03, places=12)
+        self.assertEqual(check.capped, 2)
+        # Halves 0.80 ± 0.003 and 0.805 ± 0.003: 0.005 < 0.006, steady.
+        steady = state(4, (0.8025, 0.002), halves=((0.80, 0.003), (0.805, 0.003)),
+                       phi_range=(0.79, 0.82))
+        self.assertEqual(report.stationarity(steady).status, "steady")
+        # Fewer than four kept taps: not checked.
+        self.assertIsNone(report.stationarity(state(4, (0.8, 0.0), n=3, halves=((0.8, 0),
+                                                                                  (0.8, 0)))))
+
+    def test_tap_rate_is_taps_per_second_of_finished_tapsim_runs(self):
+        runs = [report.Run("anneal", 1, 1, 8, taps=10, wall_s=20.0, phi_j=None, params={}),
+                report.Run("tapped", 0, 2, 2, taps=30, wall_s=20.0, phi_j=None, params={}),
+                report.Run("tapped", 0, 3, 4, taps=5, wall_s=None, phi_j=None, params={}),
+                report.Run("compressed", 0, 4, 0, taps=2, wall_s=99.0, phi_j=0.84, params={})]
+        self.assertAlmostEqual(report.tap_rate(runs), 40 / 40.0, places=12)
+
+
+if __name__ == "__main__":
+    unittest.main()
