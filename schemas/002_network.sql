@@ -119,6 +119,8 @@ CREATE VIEW polygon_census AS
          total(CASE WHEN sides >= 8 THEN count END) AS n8plus
   FROM polygon_counts GROUP BY snapshot_id, analysis_id, fstar;
 
+-- (Schema 004, 004_states.sql, drops these two views and defines states once; kept here as the
+-- history of versions 2 and 3.)
 -- Every analysed snapshot with its state and the quantities netan summary averages. A
 -- snapshot without polygons has no polygon_counts rows: its counts are 0 here.
 -- state_seq: NULL for tapsim (a state is a run and Gamma), seq for compress (one state per
