@@ -77,22 +77,12 @@ po::options_description SummaryOptions::options() {
   po::options_description opts("netan summary options");
   opts.add_options()("help,h", "show this help and exit")("db", db_value(db), "results database")(
       "analysis", strict_value("analysis", analysis), "analysis id (default: the most recent)")(
-      "discard", strict_value("discard", discard),
-      "skip the first K taps of each run (the transient)")(
-      "discard-fraction", strict_value("discard-fraction", discard_fraction),
-      fmt::format("skip this fraction of each run's taps (default {}; not with --discard)",
-                  kDefaultDiscardFraction)
-          .c_str())("csv", po::bool_switch(&csv), "CSV with a header instead of a table");
+      "csv", po::bool_switch(&csv), "CSV with a header instead of a table");
   return opts;
 }
 
 void SummaryOptions::validate() const {
   if (analysis) app::require_within("--analysis", *analysis, 1, kMaxId);
-  if (discard) app::require_within("--discard", *discard, 0, kMaxId);
-  if (discard && discard_fraction)
-    usage_error("--discard and --discard-fraction exclude each other");
-  if (discard_fraction && !(*discard_fraction >= 0.0 && *discard_fraction < 1.0))
-    usage_error("--discard-fraction {}: must be in [0, 1)", *discard_fraction);
 }
 
 po::options_description ExportOptions::options() {

@@ -48,10 +48,7 @@ struct AnalyzeOptions {
 /// `netan summary`.
 struct SummaryOptions {
   std::string db = "results.db";
-  std::optional<std::int64_t> analysis;    ///< default: the most recent
-  std::optional<std::int64_t> discard;     ///< skip the first K taps of each run
-  std::optional<double> discard_fraction;  ///< else skip this fraction of each run
-  static constexpr double kDefaultDiscardFraction = 0.5;
+  std::optional<std::int64_t> analysis;  ///< default: the most recent
   bool csv = false;
 
   boost::program_options::options_description options();

@@ -95,7 +95,7 @@ const std::vector<NumericOption> kCompressOptions = {{"n", {}},
 
 const std::map<std::string, std::vector<NumericOption>> kNetanOptions = {
     {"analyze", {{"run", {}}, {"bin-width", {}}, {"jobs", {}}}},
-    {"summary", {{"analysis", {}}, {"discard", {"0", "2147483648"}}, {"discard-fraction", {"0"}}}},
+    {"summary", {{"analysis", {}}}},
     {"export", {{"snapshot", {}}}},
     {"render", {{"snapshot", {}}, {"fstar", {"0"}}}},
     {"file", {}}};

@@ -52,6 +52,9 @@ class RunStore {
   /// Deletes a run with no snapshots and no jamming probes (one whose first write failed), so
   /// that a failed command leaves no empty 'running' run. Returns whether it was deleted.
   bool remove_if_empty(std::int64_t run_id);
+  /// Records the transient of a tapsim run: its snapshots with seq <= discard are not part of its
+  /// state (the `transients` table, schemas/004_states.sql); replaces an earlier value.
+  void set_transient(std::int64_t run_id, std::int64_t discard);
 
  private:
   Database& db_;
