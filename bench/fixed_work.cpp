@@ -31,6 +31,7 @@ constexpr int kSteps = 2000;
 [[gnu::noinline]] std::uint64_t measure_tap(dem::World& world) {
   dem::TapParams tap;
   tap.gamma = 4.0;
+  tap.nu = dem::kLiteralPaperNu;  // the tap of lammps/in.tap (3183 steps of motion)
   dem::EquilibriumDetector detector(dem::EquilibriumParams{});
   return dem::tap(world, tap, detector).steps;
 }

@@ -44,6 +44,7 @@ std::size_t pair_contacts(const gn::dem::World& world) {
 void trace(gn::dem::World world, std::uint64_t ntap, std::uint64_t nrelax) {
   gn::dem::TapParams tap;
   tap.gamma = 4.0;
+  tap.nu = gn::dem::kLiteralPaperNu;  // the tap of lammps/in.tap (3183 steps of motion)
   const double dt = world.config().dt;
   const double a = tap.amplitude(world.config().gravity);
   const double w = 2.0 * std::numbers::pi * tap.nu;

@@ -46,6 +46,7 @@ void BM_TapCycle512(benchmark::State& state) {
   const auto n = static_cast<double>(bed.particles().size());
   dem::TapParams tap;
   tap.gamma = 4.0;
+  tap.nu = dem::kLiteralPaperNu;      // the tap of lammps/in.tap (3183 steps of motion)
   const dem::EquilibriumParams eq{};  // the detector defaults, as tapsim uses them
 
   std::uint64_t steps = 0;

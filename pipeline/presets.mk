@@ -7,12 +7,8 @@
 # measurement run of TAPS taps from the anneal's last packing; the first DISCARD taps of each are
 # the transient. One compress run (COMPRESS_N grains) per seed of COMPRESS_SEEDS stores the
 # packings at COMPRESS_PHIS; Figs. 5 and 6 pool the packings of equal phi over the seeds.
-# NU is tapsim's --nu (its box moves as A sin(2 pi nu t)). The presets use 0.25, an angular
-# frequency 2 pi nu = pi/2 (the half-sine lasts 2 sqrt(d/g)), where tapsim's default nu = pi/2
-# takes the paper's "nu = pi/2 (g/d)^1/2" literally (2 pi nu = pi^2, 0.32 sqrt(d/g)): only the
-# first reading gives the paper's Fig. 1, a minimum of phi near Gamma = 4 with denser states on
-# both sides; with the literal one phi has no minimum up to Gamma = 30
-# (docs/studies/tapping-protocol.md §8). Empty: tapsim's default.
+# NU is tapsim's --nu; empty (every preset) is tapsim's default, 0.25: the paper's nu read as
+# an angular frequency (README "The model"). NU=1.5707963267948966 reads it literally.
 # TAPSIM_OPTS / COMPRESS_OPTS are extra options for every tapsim / compress run. The compressed
 # reference is frictionless (--mu 0): its jamming point is then phi_J = 0.840 (N = 512, seed 1),
 # between the paper's 0.82 (unjammed) and 0.85 (jammed); with mu = 0.5 it jams at 0.800, below
@@ -26,7 +22,6 @@ quick_TAPS          := 45
 quick_DISCARD       := 15
 quick_N             := 512
 quick_SEED          := 1
-quick_NU            := 0.25
 quick_TAPSIM_OPTS   :=
 quick_COMPRESS_N    := 512
 quick_COMPRESS_SEEDS := 1 2 3
@@ -42,7 +37,6 @@ paper_TAPS          := 1000
 paper_DISCARD       := 500
 paper_N             := 512
 paper_SEED          := 1
-paper_NU            := 0.25
 paper_TAPSIM_OPTS   :=
 paper_COMPRESS_N    := 512
 paper_COMPRESS_SEEDS := 1 2 3 4 5
@@ -58,7 +52,6 @@ tiny_TAPS           := 4
 tiny_DISCARD        := 1
 tiny_N              := 48
 tiny_SEED           := 1
-tiny_NU             := 0.25
 tiny_TAPSIM_OPTS    := --width 6.39
 tiny_COMPRESS_N     := 64
 tiny_COMPRESS_SEEDS  := 1 2

@@ -31,7 +31,8 @@ grep -q 'data:image/svg+xml;base64,' "$out/report.html" || fail "report.html inl
 gammas=$(preset_value GAMMAS)
 tapped_rows=$(($(wc -l < "$out/data/tapped.csv") - 1))
 [ "$tapped_rows" -eq "$(wc -w <<< "$gammas")" ] || fail "tapped.csv has $tapped_rows rows for Gamma = $gammas"
-# The preset's tap frequency reached every tapsim run (the presets do not use tapsim's default).
+# A preset's NU, if it sets one, reached every tapsim run (empty: tapsim's default nu, whose
+# steps tests/apps/tapsim_cli_test.cpp checks).
 nu=$(preset_value NU)
 if [ -n "$nu" ]; then
   other_nu=$(sqlite3 "$out/results.db" "SELECT count(*) FROM runs r WHERE r.tool = 'tapsim' AND NOT EXISTS

@@ -45,7 +45,8 @@ CREATE TABLE network_metrics (
   mean_fn      REAL    NOT NULL,   -- <F_n> over its grain-grain contacts (force units m g)
   -- Force moment tensor Sigma_ab = sum over grains g of the region, over the contacts c of g
   -- (walls included), of r_a F_b with r from the centre of g to the contact point and F the
-  -- force on g. Repulsive contacts give a negative trace under compression.
+  -- force on g. Repulsive contacts give a negative trace under compression. (Negated from
+  -- version 4 on, 004_sigma_sign.sql: compression positive.)
   sigma_xx     REAL    NOT NULL,
   sigma_xy     REAL    NOT NULL,
   sigma_yx     REAL    NOT NULL,

@@ -6,7 +6,8 @@
 #     default detector cuts relaxations short, free of tap-to-tap noise;
 #  2. independent runs: tapsim with each threshold tightened 10x; per variant the mean and 95%
 #     CI of phi and <k> (grain-grain contacts, 2E/N) over the taps after the transient.
-#   scripts/equilibrium-study.sh [BUILD_DIR] [OUT_DIR]    (env: GAMMAS, TAPS, DISCARD)
+#   scripts/equilibrium-study.sh [BUILD_DIR] [OUT_DIR]    (env: GAMMAS, TAPS, DISCARD, NU)
+# NU: tapsim's --nu (empty: its default).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
@@ -14,6 +15,7 @@ out=${2:-$root/results/equilibrium-study}
 gammas=${GAMMAS:-"2 4 10"}
 taps=${TAPS:-60}
 discard=${DISCARD:-20}
+nu=${NU:-}
 mkdir -p "$out"
 db="$out/study.db"
 
@@ -27,7 +29,7 @@ jobs=()
 for g in $gammas; do
   for v in "${!variant[@]}"; do
     # shellcheck disable=SC2086
-    "$build/apps/tapsim/tapsim" --db "$db" --gamma "$g" --taps "$taps" ${variant[$v]} -q \
+    "$build/apps/tapsim/tapsim" --db "$db" --gamma "$g" --taps "$taps" ${nu:+--nu "$nu"} ${variant[$v]} -q \
       > "$out/$v-$g.log" 2>&1 &
     jobs+=($!)
     # two at a time (2 cores)

@@ -15,6 +15,7 @@
 #include "gn/app/state_rows.hpp"
 #include "gn/core/error.hpp"
 #include "gn/core/version.hpp"
+#include "gn/dem/contact_summary.hpp"
 #include "gn/store/jamming_store.hpp"
 #include "gn/store/run_store.hpp"
 #include "gn/store/snapshot_store.hpp"
@@ -80,7 +81,7 @@ store::Snapshot make_snapshot(const dem::PeriodicWorld& world, const Config& con
   s.meta.box_width = world.side();
   s.meta.box_height = world.side();
   s.meta.pressure = world.stress().pressure();
-  s.meta.z = app::mean_contact_number(contacts, p.size());
+  s.meta.z = dem::mean_contact_number(contacts, p.size());
   s.particles = app::particle_rows(p);
   s.contacts = app::contact_rows(contacts);
   return s;

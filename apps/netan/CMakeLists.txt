@@ -9,4 +9,4 @@ gn_add_executable(netan
     render_command.cpp
     stored_packing.cpp
     summary_command.cpp
-  DEPS gn::network gn::store gn::app Boost::program_options fmt::fmt Threads::Threads)
+  DEPS gn::network gn::dem gn::store gn::app Boost::program_options fmt::fmt Threads::Threads)

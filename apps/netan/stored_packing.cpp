@@ -7,7 +7,9 @@
 #include <charconv>
 #include <cmath>
 
+#include "gn/app/state_rows.hpp"
 #include "gn/core/error.hpp"
+#include "gn/dem/packing_fraction.hpp"
 
 namespace gn::netan {
 namespace {
@@ -73,16 +75,12 @@ network::Region RegionSpec::resolve(const store::Snapshot& snapshot) const {
 }
 
 network::Region phi_slab(const store::Snapshot& snapshot) {
-  double top = 0.0, weight = 0.0, moment = 0.0;
-  for (const store::ParticleRow& p : snapshot.particles) {
-    top = std::max(top, p.y + p.r);
-    weight += p.r * p.r;
-    moment += p.r * p.r * p.y;
-  }
-  if (weight == 0.0) return network::Region::whole();
-  const double height = snapshot.meta.column_height.value_or(top);
-  const double cm = moment / weight;
-  return network::Region::slab(cm - 0.25 * height, cm + 0.25 * height);
+  if (snapshot.particles.empty()) return network::Region::whole();
+  // The slab's one definition is the DEM's (the one tapsim stores phi with): equal densities, so
+  // kUnitDensity gives the same centre of mass as the run's own masses.
+  const dem::Particles grains = app::particles_from_rows(snapshot.particles, dem::kUnitDensity);
+  const dem::SlabFraction slab = dem::slab_packing_fraction(grains, snapshot.meta.box_width, 0.0);
+  return network::Region::slab(slab.slab_lo, slab.slab_hi);
 }
 
 network::Packing packing_from_snapshot(const store::Snapshot& snapshot) {

@@ -31,9 +31,10 @@ struct RegionSpec {
   [[nodiscard]] network::Region resolve(const store::Snapshot& snapshot) const;
 };
 
-/// The phi slab of a tapped bed: height H/2 centred at the centre of mass (grains of equal
-/// density, so weights r^2), H = the stored column height (else top of the highest grain, floor
-/// at 0). The same slab tapsim measures phi in.
+/// The phi slab of a tapped bed, from dem::slab_packing_fraction (its one definition, the slab
+/// tapsim measures phi in): height H/2 centred at the centre of mass, H = top of the highest
+/// grain above the floor (stored tapsim snapshots are at rest, floor at y = 0). Grains of one
+/// density. Whole box for a snapshot without grains.
 network::Region phi_slab(const store::Snapshot& snapshot);
 
 /// The snapshot as a packing: grain k is particle_id k (ids must be 0..n-1); every contact with

@@ -12,6 +12,7 @@
 #include "gn/app/main_wrapper.hpp"
 #include "gn/app/state_rows.hpp"
 #include "gn/core/error.hpp"
+#include "gn/dem/contact_summary.hpp"
 #include "gn/dem/packing_fraction.hpp"
 #include "gn/store/run_store.hpp"
 #include "gn/store/snapshot_store.hpp"
@@ -21,21 +22,6 @@ namespace po = boost::program_options;
 namespace dem = gn::dem;
 
 namespace {
-
-/// Mean degree of the grain-grain contact network, 2E/N.
-double mean_degree(const std::vector<dem::ContactRecord>& contacts, std::size_t n) {
-  std::size_t e = 0;
-  for (const auto& c : contacts) e += c.j >= 0 ? 1 : 0;
-  return 2.0 * static_cast<double>(e) / static_cast<double>(n);
-}
-
-/// The (i, j) pairs of a contact list, sorted (stored and live lists are ordered differently).
-std::vector<std::pair<int, int>> contact_set(const std::vector<dem::ContactRecord>& contacts) {
-  std::vector<std::pair<int, int>> set;
-  for (const auto& c : contacts) set.emplace_back(c.i, c.j);
-  std::sort(set.begin(), set.end());
-  return set;
-}
 
 struct Variant {
   std::string name;
@@ -105,7 +91,7 @@ int relax_check_main(int argc, char** argv) {
     phis.push_back(s.meta.phi);
     const auto particles = gn::app::particles_from_rows(s.particles, dem::kUnitDensity);
     const auto contacts = gn::app::contacts_from_rows(s.contacts);
-    const double k0 = mean_degree(contacts, particles.size());
+    const double k0 = dem::mean_contact_number(contacts, particles.size());
     for (std::size_t v = 0; v < variants.size(); ++v) {
       dem::World world(config.world, particles, dem::BoxState{}, true);
       world.restore_springs(contacts);
@@ -115,8 +101,8 @@ int relax_check_main(int argc, char** argv) {
           dem::slab_packing_fraction(world.particles(), config.world.width, 0.0).phi;
       const auto after = world.contacts();
       dphi[v].add(phi1 - s.meta.phi);
-      dk[v].add(mean_degree(after, particles.size()) - k0);
-      changed[v] += contact_set(after) == contact_set(contacts) ? 0 : 1;
+      dk[v].add(dem::mean_contact_number(after, particles.size()) - k0);
+      changed[v] += dem::contact_set(after) == dem::contact_set(contacts) ? 0 : 1;
       capped[v] += r.capped ? 1 : 0;
       extra_time[v] += r.relax_time;
     }

@@ -49,8 +49,9 @@ void visit_run_params(Config& c, Visitor&& v) {
   v("radius", c.radius, "grain radius [d]");
   v("seed", c.seed, "seed of the random initial deposit");
   v("nu", c.tap.nu,
-    "tap frequency [sqrt(g/d)]: the box moves as A sin(2 pi nu t); the default is the paper's "
-    "pi/2 read literally, the pipeline uses 0.25 (2 pi nu = pi/2)");
+    "tap frequency [sqrt(g/d)]: the box moves as A sin(2 pi nu t) for half a period; the "
+    "default 0.25 reads the paper's nu = pi/2 as an angular frequency (2 pi nu = pi/2, "
+    "A = 4 Gamma/pi^2, 2 sqrt(d/g)); 1.5707963267948966 reads it literally");
   v("kn", c.world.contact.kn, "normal stiffness [mg/d]");
   v("gamma-n", c.world.contact.gamma_n, "normal damping [m sqrt(g/d)]");
   v("ks", c.world.contact.ks, "tangential stiffness [mg/d]");

@@ -8,6 +8,7 @@
 #include "gn/app/state_rows.hpp"
 #include "gn/core/error.hpp"
 #include "gn/core/version.hpp"
+#include "gn/dem/contact_summary.hpp"
 #include "gn/dem/deposit.hpp"
 #include "gn/dem/packing_fraction.hpp"
 #include "gn/store/run_store.hpp"
@@ -35,7 +36,7 @@ store::Snapshot make_snapshot(const dem::World& world, std::int64_t run_id, std:
   s.meta.flags = relax.capped ? store::kFlagRelaxCapped : 0;
   s.meta.box_width = world.config().width;
   s.meta.column_height = phi.column_height;
-  s.meta.z = app::mean_contact_number(contacts, p.size());
+  s.meta.z = dem::mean_contact_number(contacts, p.size());
   s.particles = app::particle_rows(p);
   s.contacts = app::contact_rows(contacts);
   return s;

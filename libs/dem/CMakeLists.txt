@@ -8,7 +8,12 @@ gn_add_library(dem
     src/pair_list.cpp
     src/world.cpp
     src/periodic_world.cpp
-    src/compression.cpp
+    src/random_periodic.cpp
+    src/drag_relaxation.cpp
+    src/affine_compression.cpp
+    src/load_bearing.cpp
+    src/jamming_search.cpp
+    src/contact_summary.cpp
     src/equilibrium.cpp
     src/tap_protocol.cpp
     src/packing_fraction.cpp

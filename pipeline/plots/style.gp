@@ -12,7 +12,7 @@ set bars small
 
 tapped = data.'/tapped.csv'        # netan summary, one row per tapped state, increasing Gamma
 compressed = data.'/compressed.csv'
-sgn = 1                            # -1 plots -q (sigma_trace.gp)
+sgn = 1                            # -1 plots -q
 mean(q) = sgn * column(q.'_mean')
 ci(q) = column(q.'_ci')
 

@@ -18,12 +18,12 @@
 namespace gn {
 namespace {
 
-using testing::dump;
-using testing::expect_identical;
-using testing::Process;
-using testing::run_process;
-using testing::stored_snapshots;
-using testing::TempDir;
+using test::dump;
+using test::expect_identical;
+using test::Process;
+using test::run_process;
+using test::stored_snapshots;
+using test::TempDir;
 
 /// A small, fast compression: 64 grains, ten times the default rate, a coarse probe grid.
 std::vector<std::string> compress(const std::string& db, std::vector<std::string> extra) {
@@ -69,14 +69,14 @@ TEST_P(CompressBadInput, ExitsTwoWithOneLineAndLeavesTheDatabaseUnchanged) {
     store::Database created(db, store::OpenMode::ReadWrite);
     created.exec("PRAGMA wal_checkpoint(TRUNCATE)");
   }
-  const std::string before = gn::testing::read_bytes(db);
+  const std::string before = gn::test::read_bytes(db);
   std::vector<std::string> args = {GN_COMPRESS, "--db", db};
   args.insert(args.end(), GetParam().args.begin(), GetParam().args.end());
   const auto r = run_process(args, dir.file("bad"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find(GetParam().mentions), std::string::npos) << r.err;
-  EXPECT_EQ(gn::testing::read_bytes(db), before);
+  EXPECT_EQ(gn::test::read_bytes(db), before);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -191,7 +191,7 @@ TEST(Compress, ResumeAfterAKillReproducesTheUninterruptedRunExactly) {
   expect_identical(dump(whole), dump(cut));
 
   // The finished run is reported and not redone, with the same parameters or by id.
-  const std::string before = gn::testing::read_bytes(cut);
+  const std::string before = gn::test::read_bytes(cut);
   const auto again = run_process(compress(cut, params), dir.file("cut3"));
   EXPECT_EQ(again.exit_code, 0);
   EXPECT_NE(again.out.find("already finished"), std::string::npos) << again.out;

@@ -11,7 +11,7 @@
 
 #include "gn/store/database.hpp"
 
-namespace gn::testing {
+namespace gn::test {
 
 struct Dump {
   std::vector<std::int64_t> ints;
@@ -72,4 +72,4 @@ inline std::int64_t stored_snapshots(const std::string& path) {
   }
 }
 
-}  // namespace gn::testing
+}  // namespace gn::test

@@ -25,17 +25,17 @@
 namespace gn {
 namespace {
 
-using testing::run_process;
+using test::run_process;
 
-using gn::testing::TempDir;
+using gn::test::TempDir;
 
-std::string bytes_of(const std::string& path) { return gn::testing::read_bytes(path); }
+std::string bytes_of(const std::string& path) { return gn::test::read_bytes(path); }
 
 int count_lines(const std::string& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
 }
 
-testing::ProcessResult netan(const TempDir& dir, std::vector<std::string> args) {
+test::ProcessResult netan(const TempDir& dir, std::vector<std::string> args) {
   args.insert(args.begin(), GN_NETAN);
   return run_process(args, dir.file("netan"));
 }
@@ -210,7 +210,8 @@ TEST(NetanAnalyze, HexagonMatchesAnIndependentComputation) {
   EXPECT_EQ(n.diameter, 2);
   EXPECT_EQ(n.mean_fn, 18.0 / 12.0);  // the hexagon is in the default force slab 5..15
 
-  // Sigma from its definition: each grain of the region, each of its contacts, r (x) F.
+  // Sigma from its definition: each grain of the region, each of its contacts, -r (x) F
+  // (compression positive).
   double sxx = 0, sxy = 0, syx = 0, syy = 0;
   for (const store::ContactRow& c : hex.contacts) {
     for (const std::int64_t g : {c.i, c.j}) {
@@ -229,17 +230,17 @@ TEST(NetanAnalyze, HexagonMatchesAnIndependentComputation) {
       const double sign = g == c.i ? 1.0 : -1.0;
       const double fx = sign * c.fn * nx / len, fy = sign * c.fn * ny / len;
       const double rx = c.cx - p.x, ry = c.cy - p.y;
-      sxx += rx * fx;
-      sxy += rx * fy;
-      syx += ry * fx;
-      syy += ry * fy;
+      sxx -= rx * fx;
+      sxy -= rx * fy;
+      syx -= ry * fx;
+      syy -= ry * fy;
     }
   }
   EXPECT_NEAR(n.sigma_xx, sxx, 1e-12);
   EXPECT_NEAR(n.sigma_xy, sxy, 1e-12);
   EXPECT_NEAR(n.sigma_yx, syx, 1e-12);
   EXPECT_NEAR(n.sigma_yy, syy, 1e-12);
-  EXPECT_NEAR(n.sigma_trace, -(6 * 2.0 + 6 * 1.0) - 1.5, 1e-12);  // -sum fn |r|, |r| = 1/2
+  EXPECT_NEAR(n.sigma_trace, (6 * 2.0 + 6 * 1.0) + 1.5, 1e-12);  // sum fn |r|, |r| = 1/2
   EXPECT_EQ(n.sigma_trace, n.sigma_xx + n.sigma_yy);
 
   // Polygons: 6 triangles, each with two spokes and one rim edge.
@@ -377,9 +378,9 @@ TEST(NetanAnalyze, APeriodicSnapshotUsesTheTorusAndTheWholeBox) {
   EXPECT_EQ(m->polygons[0].fstar, store::kContactNetworkFstar);
   EXPECT_EQ(m->polygons[0].sides, 4);
   EXPECT_EQ(m->polygons[0].count, 16);
-  // Each contact gives -fn n (x) n (both grains, |r| = 1/2): 16 along x, 16 along y.
-  EXPECT_NEAR(m->network.sigma_xx, -16.0, 1e-12);
-  EXPECT_NEAR(m->network.sigma_yy, -16.0, 1e-12);
+  // Each contact gives fn n (x) n (both grains, |r| = 1/2): 16 along x, 16 along y.
+  EXPECT_NEAR(m->network.sigma_xx, 16.0, 1e-12);
+  EXPECT_NEAR(m->network.sigma_yy, 16.0, 1e-12);
   EXPECT_NEAR(m->network.sigma_xy, 0.0, 1e-12);
 }
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace gn::testing {
+namespace gn::test {
 
 struct ProcessResult {
   int exit_code = -1;  ///< -1 if killed by a signal
@@ -91,4 +91,4 @@ inline ProcessResult run_process(const std::vector<std::string>& argv, const std
   return p.wait();
 }
 
-}  // namespace gn::testing
+}  // namespace gn::test

@@ -3,31 +3,32 @@
 #include <sys/stat.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <thread>
 
+#include "db_dump.hpp"
 #include "gn/store/database.hpp"
 #include "gn/store/run_store.hpp"
 #include "gn/store/snapshot_store.hpp"
-#include "db_dump.hpp"
 #include "process.hpp"
 #include "temp_dir.hpp"
 
 namespace gn {
 namespace {
 
-using testing::dump;
-using testing::expect_identical;
-using testing::Process;
-using testing::stored_snapshots;
-using testing::run_process;
+using test::dump;
+using test::expect_identical;
+using test::Process;
+using test::run_process;
+using test::stored_snapshots;
 
-using gn::testing::TempDir;
+using gn::test::TempDir;
 
-std::string bytes_of(const std::string& path) { return gn::testing::read_bytes(path); }
+std::string bytes_of(const std::string& path) { return gn::test::read_bytes(path); }
 
 /// A small, fast bed: 24 grains in a 4.39 d wide box.
 std::vector<std::string> tapsim(const std::string& db, std::vector<std::string> extra) {
@@ -123,6 +124,39 @@ TEST(Tapsim, HelpAndVersionExitZero) {
   const auto version = run_process({GN_TAPSIM, "--version"}, dir.file("version"));
   EXPECT_EQ(version.exit_code, 0);
   EXPECT_EQ(version.out.rfind("tapsim ", 0), 0u) << version.out;
+}
+
+// The tap tapsim runs: --nu (default 0.25) reaches run_params and the simulation. Snapshot 1's
+// steps less snapshot 0's and less its relaxation (relax_time / dt) are the steps of box
+// motion, counted by hand in tap_protocol_test (dt = 1e-4): 1/(2 nu) / dt rounded up, i.e.
+// 20000 for nu = 0.25, 10000 for nu = 0.5, 3184 for nu = pi/2. A tapsim that ignored --nu
+// (or stored one nu and tapped with another) fails here.
+TEST(Tapsim, NuReachesRunParamsAndSetsTheStepsOfBoxMotion) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string stored;
+    std::int64_t motion_steps;
+  };
+  const std::vector<Case> cases = {{{}, "0.25", 20000},
+                                   {{"--nu", "0.5"}, "0.5", 10000},
+                                   {{"--nu", "1.5707963267948966"}, "1.5707963267948966", 3184}};
+  TempDir dir;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.stored);
+    const std::string db = dir.file("nu" + c.stored + ".db");
+    std::vector<std::string> args = {"--gamma", "0.5", "--taps", "1"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const auto r = run_process(tapsim(db, args), dir.file("nu" + c.stored));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    store::Database check(db, store::OpenMode::ReadOnly);
+    EXPECT_EQ(store::RunStore(check).params(1).at("nu"), c.stored);
+    const auto snaps = store::SnapshotStore(check).list(1);
+    ASSERT_EQ(snaps.size(), 2u);
+    const double dt = 1e-4;  // tapsim's default, the hand count's
+    EXPECT_EQ(store::RunStore(check).params(1).at("dt"), "0.0001");
+    EXPECT_EQ(snaps[1].steps - snaps[0].steps - std::llround(snaps[1].relax_time / dt),
+              c.motion_steps);
+  }
 }
 
 TEST(Tapsim, ResumeAfterAKillReproducesTheUninterruptedRunExactly) {

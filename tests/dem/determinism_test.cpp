@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <numbers>
 #include <vector>
 
 #include "gn/dem/deposit.hpp"
@@ -26,8 +25,10 @@ WorldConfig small_box() {
 }
 
 // The scene: 64 grains, seed 11, dropped from a 30 d high dilute column and relaxed (capped at
-// 10 time units: the top grains need ~8 to land), then two taps at Gamma = 4 (relaxations
-// capped at 1.5): ~1.5e5 steps. Equilibrium is not the point here; the caps keep it short.
+// 10 time units: the top grains need ~8 to land), then two taps at Gamma = 4 with the default nu
+// (20000 steps of motion each; relaxations capped at 8: the slow pulse throws the top grains
+// ~4 d high, ~6 time units of flight): ~3.6e5 steps. Equilibrium is not the point here; the caps
+// keep it short.
 World seeded_run() {
   DepositParams d;
   d.n = 64;
@@ -39,9 +40,9 @@ World seeded_run() {
   EquilibriumDetector det(settle);
   relax(w, det);
   EquilibriumParams quick;
-  quick.max_relax = 1.5;
+  quick.max_relax = 8.0;
   EquilibriumDetector tap_det(quick);
-  for (int k = 0; k < 2; ++k) tap(w, TapParams{4.0, 0.5 * std::numbers::pi}, tap_det);
+  for (int k = 0; k < 2; ++k) tap(w, TapParams{4.0}, tap_det);  // tapsim's default nu
   return w;
 }
 
@@ -59,10 +60,12 @@ TEST(Determinism, SameSeedGivesBitIdenticalRunsInProcess) {
 // catch. If such a change is intended, regenerate: build dem_test, run
 //   dem_test --gtest_filter=Determinism.MatchesCommittedHash
 // and copy the "actual" value printed in the failure into kCommittedHash (and say why in the
-// commit message). Computed with the libs/dem of commit d913169 (Release and ASan+UBSan Debug
-// builds agree), x86-64, GCC; the libs/dem of e9bb1d7 gave 0xe531e9b99515d11e (d913169 computes
-// the contact normal as dx * (1/d), which rounds differently).
-constexpr std::uint64_t kCommittedHash = 0x6d2c394132030b42ull;
+// commit message). Computed with the libs/dem of the commit that made nu = 0.25 tapsim's
+// default (the scene with that nu and relaxations capped at 8), x86-64, GCC. History:
+// 0x6d2c394132030b42 was the scene with the literal nu = pi/2 and caps of 1.5 (libs/dem of d913169,
+// Release and ASan+UBSan Debug agreeing); 0xe531e9b99515d11e before that (e9bb1d7: the contact
+// normal as dx / d instead of dx * (1/d)).
+constexpr std::uint64_t kCommittedHash = 0x7cafc62e9452f2e1ull;
 
 TEST(Determinism, MatchesCommittedHash) {
   const std::uint64_t h = state_hash(seeded_run());

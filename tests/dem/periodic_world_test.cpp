@@ -1,7 +1,8 @@
 // PeriodicWorld: a contact through the periodic boundary acts as the same contact inside the box
 // (and as in the walled World), momentum is conserved without drag, the live contacts are
 // exactly the overlaps while the box shrinks and grows, set_side maps affinely, and the stress
-// tensor matches a recomputation from the contact records.
+// tensor matches a recomputation from the contact records and, on a square lattice, the
+// analytic value (compression positive).
 #include "gn/dem/periodic_world.hpp"
 
 #include <gtest/gtest.h>
@@ -300,6 +301,33 @@ TEST(PeriodicWorld, StressMatchesARecomputationFromTheContacts) {
   EXPECT_NEAR(st.yy, yy / area, tol);
   EXPECT_NEAR(st.pressure(), 0.5 * (xx + yy) / area, tol);
   EXPECT_GT(st.pressure(), 0.0);  // repulsive contacts
+}
+
+// A square lattice of m x m overlapping disks (diameter d, spacing s = d - delta) filling the
+// periodic box of side m s, at rest: every grain has four contacts with F_n = k_n delta exactly
+// (no velocity, so no damping). Per grain, one horizontal and one vertical contact with branch
+// vector length s = d - delta: sigma_xx = sigma_yy = k_n delta (d - delta) / s^2 (= k_n delta / s),
+// sigma_xy = sigma_yx = 0 by symmetry, and P = Tr(sigma)/2 is the same, positive (compression
+// positive). Tolerance: delta = d - |l| is computed from centres of size ~m s with rounding
+// ~1e-15, i.e. ~1e-13 of delta = 0.01; 1e-10 relative is far above that and far below any
+// mistake of a factor or a sign.
+TEST(PeriodicWorld, StressOfASquareLatticeIsAnalytic) {
+  for (const double d : {1.0, 1.4}) {
+    const double delta = 0.01, s = d - delta, kn = ContactParams{}.kn;
+    const int m = 6;
+    Particles p;
+    for (int a = 0; a < m; ++a)
+      for (int b = 0; b < m; ++b) p.add((a + 0.5) * s, (b + 0.5) * s, 0.5 * d, kUnitDensity);
+    const PeriodicWorld world(PeriodicConfig{}, p, m * s);
+    ASSERT_EQ(world.contacts().size(), static_cast<std::size_t>(2 * m * m));
+    const double expected = kn * delta * (d - delta) / (s * s);
+    const Stress st = world.stress();
+    EXPECT_NEAR(st.xx, expected, 1e-10 * expected) << "d " << d;
+    EXPECT_NEAR(st.yy, expected, 1e-10 * expected) << "d " << d;
+    EXPECT_NEAR(st.xy, 0.0, 1e-10 * expected) << "d " << d;
+    EXPECT_NEAR(st.yx, 0.0, 1e-10 * expected) << "d " << d;
+    EXPECT_NEAR(st.pressure(), expected, 1e-10 * expected) << "d " << d;
+  }
 }
 
 }  // namespace

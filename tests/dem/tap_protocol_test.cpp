@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <numbers>
+#include <ostream>
+#include <string>
 #include <vector>
 
 #include "gn/dem/equilibrium.hpp"
@@ -45,54 +48,97 @@ EquilibriumParams quick_equilibrium() {
   return e;
 }
 
-TEST(TapParams, AmplitudeIsGammaOverPiToTheFourthForThePaperFrequency) {
-  // Gamma = A (2 pi nu)^2 / g; with nu = pi/2, (2 pi nu)^2 = pi^4. Rounding only (1e-15 rel).
-  TapParams t;
-  EXPECT_NEAR(t.nu, kPi / 2.0, 1e-15);
-  for (const double gamma : {0.5, 1.0, 4.0, 7.5}) {
-    t.gamma = gamma;
-    EXPECT_NEAR(t.amplitude(1.0), gamma / std::pow(kPi, 4), 1e-15 * gamma);
-    EXPECT_NEAR(t.amplitude(2.0), 2.0 * gamma / std::pow(kPi, 4), 1e-15 * gamma);
-  }
-  t.gamma = 3.0;
-  t.nu = 1.0;
-  EXPECT_NEAR(t.amplitude(1.0), 3.0 / (4.0 * kPi * kPi), 1e-15);
+// The two readings of the paper's "nu = pi/2 (g/d)^1/2": tapsim's default (angular frequency,
+// 2 pi nu = pi/2) and the literal one (2 pi nu = pi^2). Every tap test runs both.
+struct NuCase {
+  const char* name;
+  double nu;
+  /// (2 pi nu)^2 written out by hand: pi^2 / 4 and pi^4.
+  double w2;
+  /// Steps before the relaxation starts, counted by hand for dt = 1e-4: the motion covers box
+  /// times k dt < 1/(2 nu), then one step brings the box to rest.
+  ///   nu = 0.25: 1/(2 nu) = 2, k = 1..19999 (20000 dt rounds to 2.0 exactly), + 1 = 20000;
+  ///   nu = pi/2: 1/(2 nu) = 1/pi = 0.318310, k = 1..3183 (3183 dt = 0.3183 < 1/pi), + 1 = 3184.
+  std::uint64_t motion_steps;
+};
+void PrintTo(const NuCase& c, std::ostream* os) { *os << c.name; }
+
+class TapNu : public ::testing::TestWithParam<NuCase> {
+ protected:
+  [[nodiscard]] TapParams tap_at(double gamma) const { return TapParams{gamma, GetParam().nu}; }
+};
+
+INSTANTIATE_TEST_SUITE_P(BothReadings, TapNu,
+                         ::testing::Values(NuCase{"AngularDefault", 0.25, kPi* kPi / 4.0, 20000},
+                                           NuCase{"Literal", kPi / 2.0, kPi* kPi* kPi* kPi, 3184}),
+                         [](const ::testing::TestParamInfo<NuCase>& p) {
+                           return std::string(p.param.name);
+                         });
+
+TEST(TapParams, DefaultIsTheAngularFrequencyReading) {
+  // 2 pi nu = pi/2: A = 4 Gamma / pi^2. Rounding only (1e-15 relative).
+  const TapParams t;
+  EXPECT_EQ(t.nu, 0.25);
+  EXPECT_EQ(kLiteralPaperNu, kPi / 2.0);
+  EXPECT_NEAR(t.amplitude(1.0), 4.0 * t.gamma / (kPi * kPi), 1e-15 * t.gamma);
 }
 
-TEST(Tap, MotionLastsHalfAPeriod) {
-  // The motion covers box times k dt < 1/(2 nu) = 1/pi = 0.318310, i.e. k = 1..3183 (3183 dt =
-  // 0.3183 < 1/pi < 0.3184), then one step brings the box to rest: 3184 steps before the
-  // relaxation starts. RelaxResult.steps counts motion + relaxation; relax_time the latter.
+TEST_P(TapNu, AmplitudeIsGammaGOverTheAngularFrequencySquared) {
+  // Gamma = A (2 pi nu)^2 / g with (2 pi nu)^2 written by hand. Rounding only (1e-15 rel).
+  for (const double gamma : {0.5, 1.0, 4.0, 7.5}) {
+    const TapParams t = tap_at(gamma);
+    EXPECT_NEAR(t.amplitude(1.0), gamma / GetParam().w2, 1e-15 * gamma);
+    EXPECT_NEAR(t.amplitude(2.0), 2.0 * gamma / GetParam().w2, 1e-15 * gamma);
+  }
+}
+
+TEST_P(TapNu, MotionLastsHalfAPeriod) {
+  // RelaxResult.steps counts motion + relaxation; relax_time the latter.
   World w = resting_grain();
   EquilibriumDetector det(quick_equilibrium());
-  const RelaxResult r = tap(w, TapParams{}, det);
+  const RelaxResult r = tap(w, tap_at(4.0), det);
   const double dt = w.config().dt;
-  const auto motion = static_cast<std::uint64_t>(std::floor(1.0 / kPi / dt)) + 1;
-  EXPECT_EQ(motion, 3184u);
-  EXPECT_EQ(r.steps - static_cast<std::uint64_t>(std::llround(r.relax_time / dt)), motion);
+  ASSERT_EQ(dt, 1e-4);
+  EXPECT_EQ(r.steps - static_cast<std::uint64_t>(std::llround(r.relax_time / dt)),
+            GetParam().motion_steps);
   EXPECT_EQ(w.steps(), r.steps);
   EXPECT_EQ(w.box().y, 0.0);
   EXPECT_EQ(w.box().v, 0.0);
 }
 
-TEST(Tap, DrivesTheBoxAlongTheHalfSine) {
-  // Same world tapped by tap() and by stepping the box along box_at() by hand, then relaxed:
-  // bit-identical, so tap() imposes exactly this box trajectory (any other would change the
-  // floor force on a grain resting on it).
+TEST_P(TapNu, TheHandWrittenBoxFollowsTheHalfSine) {
+  // The reference trajectory itself: y = A at the quarter period (t = 1/(4 nu)), back to 0 with
+  // velocity -A w at the end, v = A w at the start, at rest after. Rounding only.
+  const TapParams tp = tap_at(4.0);
+  const double a = 4.0 / GetParam().w2, w = std::sqrt(GetParam().w2);
+  const double quarter = 0.25 / tp.nu, half = 0.5 / tp.nu;
+  EXPECT_NEAR(box_at(tp, 1.0, quarter).y, a, 1e-15);
+  EXPECT_NEAR(box_at(tp, 1.0, quarter).v, 0.0, 1e-12 * a * w);
+  EXPECT_NEAR(box_at(tp, 1.0, 0.0).v, a * w, 1e-14 * a * w);
+  EXPECT_NEAR(box_at(tp, 1.0, half * (1.0 - 1e-12)).v, -a * w, 1e-9 * a * w);
+  EXPECT_EQ(box_at(tp, 1.0, half).y, 0.0);
+  EXPECT_EQ(box_at(tp, 1.0, half + 1.0).v, 0.0);
+}
+
+TEST_P(TapNu, DrivesTheBoxAlongTheHalfSine) {
+  // Same world tapped by tap() and by stepping the box along box_at() by hand for the hand-
+  // counted motion steps, then relaxed: bit-identical, so tap() imposes exactly this box
+  // trajectory (any other would change the floor force on a grain resting on it).
   for (const double gamma : {0.0, 0.5, 4.0}) {
-    const TapParams tp{gamma, kPi / 2.0};
+    const TapParams tp = tap_at(gamma);
     World a = resting_grain();
     World b = resting_grain();
     EquilibriumDetector da(quick_equilibrium()), db(quick_equilibrium());
     const RelaxResult ra = tap(a, tp, da);
-    for (int k = 1; k <= 3184; ++k) b.step(box_at(tp, 1.0, k * b.config().dt));
+    for (std::uint64_t k = 1; k <= GetParam().motion_steps; ++k)
+      b.step(box_at(tp, 1.0, static_cast<double>(k) * b.config().dt));
     const RelaxResult rb = relax(b, db);
     EXPECT_TRUE(same_state(a.particles(), b.particles())) << "Gamma " << gamma;
     EXPECT_EQ(ra.relax_time, rb.relax_time);
   }
 }
 
-TEST(Tap, GammaZeroNeverMovesTheBox) {
+TEST_P(TapNu, GammaZeroNeverMovesTheBox) {
   // Gamma = 0: A = 0, so every box state is (0, 0) (or -0): the tap must be bit-identical to
   // holding the box still for the same number of steps, on a small settled pile.
   Particles p;
@@ -104,11 +150,11 @@ TEST(Tap, GammaZeroNeverMovesTheBox) {
     b.step(BoxState{});
   }
   EquilibriumDetector da(quick_equilibrium()), db(quick_equilibrium());
-  const RelaxResult ra = tap(a, TapParams{0.0, kPi / 2.0}, da);
-  for (int k = 0; k < 3184; ++k) b.step(BoxState{});
+  const RelaxResult ra = tap(a, tap_at(0.0), da);
+  for (std::uint64_t k = 0; k < GetParam().motion_steps; ++k) b.step(BoxState{});
   const RelaxResult rb = relax(b, db);
   EXPECT_TRUE(same_state(a.particles(), b.particles()));
-  EXPECT_EQ(ra.steps, rb.steps + 3184);
+  EXPECT_EQ(ra.steps, rb.steps + GetParam().motion_steps);
 }
 
 // Reference for one grain on the tapped floor, independent of World: RK4 with step h (100
@@ -161,14 +207,14 @@ GrainOnTappedFloor tapped_grain_reference(const TapParams& tp, double t_end, dou
 
 // Tolerances of the tapped-grain comparisons. The tap starts with a jump of the box velocity
 // from 0 to A w = Gamma g / (2 pi nu) (the half-sine has a non-zero slope at t = 0), so the
-// floor strikes the grain: a floor collision at relative speed A w (0.405 for Gamma = 4, 0.051
-// for Gamma = 0.5). The world resolves it with the errors measured in restitution_test:
-// relative velocity error within 2 beta dt = 3% (beta = 150, dt = 1e-4), so the launch speed
-// is good to ~3% and the apex (~ v^2) to 6%; the contact opens within 2 dt + 2 beta dt t_c
-// (5.2e-4) of the reference time.
-void expect_matches_reference(double gamma) {
-  const TapParams tp{gamma, kPi / 2.0};
-  const double t_end = 1.0;
+// floor strikes the grain: a floor collision at relative speed A w (Gamma = 4: 0.405 for the
+// literal nu, 2.55 for the default; Gamma = 0.5: 0.051 and 0.318). The world resolves it with
+// the errors measured in restitution_test: relative velocity error within 2 beta dt = 3%
+// (beta = 150, dt = 1e-4), so the launch speed is good to ~3% and the apex (~ v^2) to 6%; the
+// contact opens within 2 dt + 2 beta dt t_c (5.2e-4) of the reference time. The comparison runs
+// to the end of the motion and 2 time units beyond (past the apex for both nu).
+void expect_matches_reference(const TapParams& tp) {
+  const double t_end = 0.5 / tp.nu + 2.0;
   const GrainOnTappedFloor ref = tapped_grain_reference(tp, t_end);
   World w = resting_grain();
   double apex = 0.0, t_detach = -1.0;
@@ -180,25 +226,26 @@ void expect_matches_reference(double gamma) {
     apex = std::fmax(apex, w.particles().y[0] - (kR - 1e-5));
   }
   ASSERT_GT(ref.t_detach, 0.0);
-  EXPECT_NEAR(apex, ref.apex, 0.06 * ref.apex) << "Gamma " << gamma;
-  EXPECT_NEAR(t_detach, ref.t_detach, 2.0 * dt + 0.03 * 0.0107) << "Gamma " << gamma;
+  EXPECT_NEAR(apex, ref.apex, 0.06 * ref.apex) << "Gamma " << tp.gamma << ", nu " << tp.nu;
+  EXPECT_NEAR(t_detach, ref.t_detach, 2.0 * dt + 0.03 * 0.0107)
+      << "Gamma " << tp.gamma << ", nu " << tp.nu;
 }
 
-TEST(Tap, GrainOnTheFloorMatchesAReferenceIntegrationGammaFour) {
-  expect_matches_reference(4.0);
+TEST_P(TapNu, GrainOnTheFloorMatchesAReferenceIntegrationGammaFour) {
+  const TapParams tp = tap_at(4.0);
+  expect_matches_reference(tp);
   // The impulsive start matters: a grain released only when the box decelerates faster than g
-  // (smooth lift-off at sin(w t) = 1/Gamma) would rise to (Gamma^2 + 1) g / (2 w^2) = 0.087;
-  // the strike at A w = 0.405 throws it higher, above (A w)^2 / (2 g) = 0.082 plus the box's
-  // own rise. The reference (and the world, above) gives 0.144.
-  const TapParams tp{4.0, kPi / 2.0};
-  const double aw = tp.amplitude(1.0) * kPi * kPi;
-  const double smooth = 17.0 / (2.0 * std::pow(kPi, 4));
-  EXPECT_GT(tapped_grain_reference(tp, 1.0).apex, smooth + 0.5 * aw * aw * 0.5);
+  // (smooth lift-off at sin(w t) = 1/Gamma) would rise to (Gamma^2 + 1) g / (2 w^2) (0.087 for
+  // the literal nu, 3.45 for the default); the strike at A w throws it higher (the reference,
+  // and the world above, give 0.144 and 4.5: launched at ~(1 + e) A w with the wall restitution
+  // e = 0.18, it is never caught by the box again).
+  const double smooth = 17.0 / (2.0 * GetParam().w2);
+  EXPECT_GT(tapped_grain_reference(tp, 0.5 / tp.nu + 2.0).apex, 1.25 * smooth);
 }
 
-TEST(Tap, GrainOnTheFloorMatchesAReferenceIntegrationGammaHalf) {
+TEST_P(TapNu, GrainOnTheFloorMatchesAReferenceIntegrationGammaHalf) {
   // Even below Gamma = 1 the velocity jump at the start throws the grain off the floor.
-  expect_matches_reference(0.5);
+  expect_matches_reference(tap_at(0.5));
 }
 
 }  // namespace

@@ -78,10 +78,11 @@ inline OscillatorRun integrate_clipped_oscillator(double m_eff, const ContactPar
   return {-v, t};
 }
 
-/// The box of a Gamma = 4 tap (the paper's nu) at step k, as dem::tap moves it: for driving a
-/// World by hand along a tap, so that a run can be cut or inspected mid-tap (box moving).
+/// The box of a Gamma = 4 tap at step k, as dem::tap moves it: for driving a World by hand
+/// along a tap, so that a run can be cut or inspected mid-tap (box moving). The short tap of
+/// the literal nu (3184 steps of motion), so that a few thousand steps cover rise, fall and rest.
 inline BoxState tap_box(std::uint64_t k, double dt) {
-  const TapParams tp{4.0, 0.5 * std::numbers::pi};
+  const TapParams tp{4.0, kLiteralPaperNu};
   const double t = static_cast<double>(k) * dt, w = 2.0 * std::numbers::pi * tp.nu;
   if (t >= 0.5 / tp.nu) return BoxState{};
   const double a = tp.amplitude(1.0);

@@ -9,8 +9,8 @@
 namespace gn::network {
 namespace {
 
-using testing::cycle_edges;
-using testing::graph_of;
+using test::cycle_edges;
+using test::graph_of;
 
 std::vector<std::uint8_t> bridges_of(const Graph& g) {
   Bridges b(g);
@@ -19,7 +19,7 @@ std::vector<std::uint8_t> bridges_of(const Graph& g) {
 }
 
 TEST(Bridges, PathIsAllBridgesCycleHasNone) {
-  std::vector<Vec2> pts = testing::ngon(5, 1.0);
+  std::vector<Vec2> pts = test::ngon(5, 1.0);
   const Graph cycle = graph_of(pts, cycle_edges(0, 5));
   Bridges bc(cycle);
   bc.run();
@@ -33,12 +33,12 @@ TEST(Bridges, PathIsAllBridgesCycleHasNone) {
 TEST(Bridges, BridgeBetweenTwoLoopsAndDanglingChain) {
   // Squares (edges 0-7) joined by edge 8 (bridge), chain edges 9, 10 dangling (bridges).
   const std::vector<std::uint8_t> expected = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1};
-  EXPECT_EQ(bridges_of(testing::two_squares_bridge_and_chain()), expected);
+  EXPECT_EQ(bridges_of(test::two_squares_bridge_and_chain()), expected);
 }
 
 TEST(Bridges, CutVertexIsNotABridge) {
   // Bow tie: no bridge although the shared vertex is a cut vertex.
-  const Graph g = testing::bow_tie();
+  const Graph g = test::bow_tie();
   Bridges b(g);
   b.run();
   EXPECT_EQ(b.n_bridges(), 0);
@@ -47,7 +47,7 @@ TEST(Bridges, CutVertexIsNotABridge) {
 TEST(Bridges, AgreeWithBruteForceRemoval) {
   // An edge is a bridge iff deleting it increases the number of components.
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-    const Graph g = testing::random_graph(seed, 60, 2.2 / 59.0);
+    const Graph g = test::random_graph(seed, 60, 2.2 / 59.0);
     Components c0(g);
     c0.run();
     const std::vector<std::uint8_t> b = bridges_of(g);

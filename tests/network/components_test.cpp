@@ -8,7 +8,7 @@
 namespace gn::network {
 namespace {
 
-using testing::graph_of;
+using test::graph_of;
 
 TEST(Components, CountsIsolatedNodesAndFindsTheGiant) {
   // Nodes 0-1-2 (path), 3-4 (edge), 5 and 6 isolated: 4 components, sizes 3, 2, 1, 1.
@@ -36,7 +36,7 @@ TEST(Components, EmptyGraphHasNoGiant) {
 
 TEST(Components, RandomGraphLabelsAreConsistentWithEdges) {
   // Every edge joins nodes of one label, and the sizes add up to N.
-  const Graph g = testing::random_graph(7, 200, 0.006);
+  const Graph g = test::random_graph(7, 200, 0.006);
   Components c(g);
   c.run();
   for (const Edge& e : g.edges()) EXPECT_EQ(c.label(e.u), c.label(e.v));

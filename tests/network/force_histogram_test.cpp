@@ -13,7 +13,7 @@ TEST(ForceHistogram, BinsNormalisedForces) {
   // F_n = 1, 1, 2, 4: <F_n> = 2, f_n = 0.5, 0.5, 1, 2. Width 0.5: bins [0,.5) 0, [.5,1) 2,
   // [1,1.5) 1, [1.5,2) 0, [2,2.5) 1 (a value on a bin edge goes up). Density 2/(4*0.5) = 1.
   std::vector<Vec2> pts = {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}};
-  const Graph g = testing::graph_of(pts, {{0, 1}, {1, 2}, {2, 3}, {3, 4}}, {1, 1, 2, 4});
+  const Graph g = test::graph_of(pts, {{0, 1}, {1, 2}, {2, 3}, {3, 4}}, {1, 1, 2, 4});
   ForceHistogram h(g, 0.5);
   h.run();
   const Histogram& r = h.result();

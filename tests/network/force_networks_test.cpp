@@ -11,8 +11,8 @@
 namespace gn::network {
 namespace {
 
-using testing::cycle_edges;
-using testing::graph_of;
+using test::cycle_edges;
+using test::graph_of;
 
 TEST(FstarSpec, DefaultGridIsExactDecimals) {
   // 0:3:0.1 is 31 values k/10; k*0.1 would give 0.30000000000000004 for k = 3 and accumulation
@@ -97,8 +97,8 @@ TEST(ForceNetworks, ClustersGiantAndPolygonsAcrossTheSweep) {
 TEST(ForceNetworks, SweepRowsEqualSingleThresholdAnalyses) {
   // The sweep reuses a row when the kept edge count does not change; every row must still equal
   // the analysis of its own threshold. Forces are rounded to 0.25 so that many thresholds tie.
-  Packing p = testing::random_planar_packing(9, 14.0, 14.0, 4000);
-  for (ContactRecord& c : p.contacts) c.fn = std::round(c.fn * 4.0) / 4.0;
+  Packing p = test::random_planar_packing(9, 14.0, 14.0, 4000);
+  for (PackingContact& c : p.contacts) c.fn = std::round(c.fn * 4.0) / 4.0;
   const Graph g = Graph::from_packing(p);
   ForceNetworkSweep sweep(g, default_fstar_grid());
   sweep.run();

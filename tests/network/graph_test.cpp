@@ -11,9 +11,9 @@
 namespace gn::network {
 namespace {
 
-using testing::graph_of;
-using testing::packing_of;
-using testing::square_grid;
+using test::graph_of;
+using test::packing_of;
+using test::square_grid;
 
 TEST(Graph, CsrOfSquareGridHasOneHalfEdgePerEndpointAndConsistentTwins) {
   // 3 x 2 grid: E = 2*(3-1) horizontal + 3*(2-1) vertical = 7; corner degree 2, middle 3.
@@ -67,7 +67,7 @@ TEST(Graph, WallContactsAreNotEdgesAndRegionKeepsInternalEdges) {
 
 TEST(Graph, PeriodicEdgesUseTheMinimumImage) {
   // Grains at x = 0.2 and x = 9.8 in a 10-wide box are 0.4 apart through the boundary.
-  const Graph g = Graph::from_packing(testing::two_grains(0.2, 9.8, Vec2(10.0, 10.0)));
+  const Graph g = Graph::from_packing(test::two_grains(0.2, 9.8, Vec2(10.0, 10.0)));
   ASSERT_EQ(g.n_edges(), 1);
   EXPECT_NEAR(g.edge(0).dx, -0.4, 1e-12);
   EXPECT_NEAR(g.edge(0).dy, 0.0, 1e-12);
@@ -75,8 +75,8 @@ TEST(Graph, PeriodicEdgesUseTheMinimumImage) {
 
 TEST(Graph, TooSmallPeriodicBoxIsRejected) {
   // The minimum image is unambiguous for sides >= 2 (r_i + r_j) = 2.
-  EXPECT_NO_THROW(Graph::from_packing(testing::two_grains(0.0, 1.0, Vec2(3.0, 3.0))));
-  EXPECT_THROW(Graph::from_packing(testing::two_grains(0.0, 1.0, Vec2(1.9, 3.0))), UsageError);
+  EXPECT_NO_THROW(Graph::from_packing(test::two_grains(0.0, 1.0, Vec2(3.0, 3.0))));
+  EXPECT_THROW(Graph::from_packing(test::two_grains(0.0, 1.0, Vec2(1.9, 3.0))), UsageError);
 }
 
 TEST(Graph, DuplicateAndSelfContactsAreRejected) {

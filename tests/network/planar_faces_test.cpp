@@ -11,9 +11,9 @@
 namespace gn::network {
 namespace {
 
-using testing::cycle_edges;
-using testing::graph_of;
-using testing::packing_of;
+using test::cycle_edges;
+using test::graph_of;
+using test::packing_of;
 
 // Polygon sizes -> counts.
 std::map<int, int> sizes_of(const PlanarFaces& f) {
@@ -30,7 +30,7 @@ PlanarFaces faces_of(const Graph& g) {
 
 TEST(PlanarFaces, SquareGridHasUnitSquares) {
   // a x b grid: (a-1)(b-1) squares of area 1, one outer face, no bridges.
-  const Graph g = Graph::from_packing(packing_of(testing::square_grid(7, 4), 0.5, 1.01));
+  const Graph g = Graph::from_packing(packing_of(test::square_grid(7, 4), 0.5, 1.01));
   const PlanarFaces f = faces_of(g);
   EXPECT_EQ(sizes_of(f), (std::map<int, int>{{4, 18}}));
   EXPECT_EQ(f.n_outer(), 1);
@@ -40,7 +40,7 @@ TEST(PlanarFaces, SquareGridHasUnitSquares) {
 
 TEST(PlanarFaces, TriangularPatchHasTwoTrianglesPerCell) {
   // a x b parallelogram: 2(a-1)(b-1) triangles of area sqrt(3)/4.
-  const Graph g = Graph::from_packing(packing_of(testing::triangular_grid(6, 5), 0.5, 1.01));
+  const Graph g = Graph::from_packing(packing_of(test::triangular_grid(6, 5), 0.5, 1.01));
   const PlanarFaces f = faces_of(g);
   EXPECT_EQ(sizes_of(f), (std::map<int, int>{{3, 40}}));
   for (const Polygon& p : f.polygons()) EXPECT_NEAR(p.area, std::sqrt(3.0) / 4.0, 1e-12);
@@ -55,7 +55,7 @@ TEST(PlanarFaces, HoneycombPatchHasOneHexagonPerInteriorCentre) {
   for (int j = 1; j <= b - 2; ++j) {
     for (int i = 1; i <= a - 2; ++i) expected += (i - j) % 3 == 0 ? 1 : 0;
   }
-  const Graph g = Graph::from_packing(packing_of(testing::honeycomb_grid(a, b), 0.5, 1.01));
+  const Graph g = Graph::from_packing(packing_of(test::honeycomb_grid(a, b), 0.5, 1.01));
   const PlanarFaces f = faces_of(g);
   EXPECT_EQ(sizes_of(f), (std::map<int, int>{{6, expected}}));
   EXPECT_GT(f.n_bridges(), 0);
@@ -66,8 +66,7 @@ TEST(PlanarFaces, SquareTorusHasNmSquaresAndNoWindingFace) {
   // n x m periodic square lattice: V = nm, E = 2nm, V - E + F = 0 gives F = nm squares.
   const int n = 5;
   const int m = 4;
-  const Graph g =
-      Graph::from_packing(packing_of(testing::square_grid(n, m), 0.5, 1.01, Vec2(n, m)));
+  const Graph g = Graph::from_packing(packing_of(test::square_grid(n, m), 0.5, 1.01, Vec2(n, m)));
   const PlanarFaces f = faces_of(g);
   EXPECT_EQ(sizes_of(f), (std::map<int, int>{{4, n * m}}));
   EXPECT_EQ(f.n_winding(), 0);
@@ -79,13 +78,13 @@ TEST(PlanarFaces, TriangularAndHoneycombTori) {
   // V = 2ab/3, E = ab, F = ab/3 hexagons.
   const int a = 6;
   const int b = 6;
-  const Vec2 box(a, b * testing::kRowHeight);
+  const Vec2 box(a, b * test::kRowHeight);
   const Graph tri =
-      Graph::from_packing(packing_of(testing::triangular_grid(a, b, true), 0.5, 1.01, box));
+      Graph::from_packing(packing_of(test::triangular_grid(a, b, true), 0.5, 1.01, box));
   ASSERT_EQ(tri.n_edges(), 3 * a * b);
   EXPECT_EQ(sizes_of(faces_of(tri)), (std::map<int, int>{{3, 2 * a * b}}));
   const Graph hex =
-      Graph::from_packing(packing_of(testing::honeycomb_grid(a, b, true), 0.5, 1.01, box));
+      Graph::from_packing(packing_of(test::honeycomb_grid(a, b, true), 0.5, 1.01, box));
   ASSERT_EQ(hex.n_edges(), a * b);
   EXPECT_EQ(sizes_of(faces_of(hex)), (std::map<int, int>{{6, a * b / 3}}));
 }
@@ -95,8 +94,7 @@ TEST(PlanarFaces, BandAroundTheBoxHasTwoWindingWalks) {
   // wind around the box, so they are not polygons.
   const int n = 6;
   const int m = 3;
-  const Graph g =
-      Graph::from_packing(packing_of(testing::square_grid(n, m), 0.5, 1.01, Vec2(n, 20)));
+  const Graph g = Graph::from_packing(packing_of(test::square_grid(n, m), 0.5, 1.01, Vec2(n, 20)));
   const PlanarFaces f = faces_of(g);
   EXPECT_EQ(sizes_of(f), (std::map<int, int>{{4, n * (m - 1)}}));
   EXPECT_EQ(f.n_winding(), 2);
@@ -105,8 +103,7 @@ TEST(PlanarFaces, BandAroundTheBoxHasTwoWindingWalks) {
 
 TEST(PlanarFaces, SingleRingAroundTheBoxIsNotAPolygon) {
   // A row of 6 grains wrapping in x: a cycle whose both faces wind; no polygon, no error.
-  const Graph g =
-      Graph::from_packing(packing_of(testing::square_grid(6, 1), 0.5, 1.01, Vec2(6, 20)));
+  const Graph g = Graph::from_packing(packing_of(test::square_grid(6, 1), 0.5, 1.01, Vec2(6, 20)));
   const PlanarFaces f = faces_of(g);
   EXPECT_TRUE(f.polygons().empty());
   EXPECT_EQ(f.n_winding(), 2);
@@ -115,7 +112,7 @@ TEST(PlanarFaces, SingleRingAroundTheBoxIsNotAPolygon) {
 TEST(PlanarFaces, TriangleHangingInsideHexagonMakesANineGon) {
   // Hexagon of radius 2; triangle P0-Q1-Q2 hangs from hexagon vertex P0 = (2, 0) inwards. The
   // face around the triangle has the 6 hexagon edges plus the 3 triangle edges.
-  std::vector<Vec2> pts = testing::ngon(6, 2.0);
+  std::vector<Vec2> pts = test::ngon(6, 2.0);
   pts.emplace_back(1.0, 0.4);
   pts.emplace_back(1.0, -0.4);
   std::vector<std::pair<int, int>> e = cycle_edges(0, 6);
@@ -134,8 +131,8 @@ TEST(PlanarFaces, LoopInsideLoopCountsBothAndDropsTwoOuterFaces) {
   // Hexagon (radius 3) with a disjoint triangle (radius 1) inside: polygons 6 and 3, and each
   // component's outer walk is dropped by its sign although the inner triangle's outer walk is
   // smaller than the hexagon face.
-  std::vector<Vec2> pts = testing::ngon(6, 3.0);
-  for (const Vec2& q : testing::ngon(3, 1.0)) pts.push_back(q);
+  std::vector<Vec2> pts = test::ngon(6, 3.0);
+  for (const Vec2& q : test::ngon(3, 1.0)) pts.push_back(q);
   std::vector<std::pair<int, int>> e = cycle_edges(0, 6);
   for (const auto& [u, v] : cycle_edges(6, 3)) e.emplace_back(u, v);
   const PlanarFaces f = faces_of(graph_of(pts, e));
@@ -146,13 +143,13 @@ TEST(PlanarFaces, LoopInsideLoopCountsBothAndDropsTwoOuterFaces) {
 TEST(PlanarFaces, BridgesAndDanglingChainsAreRemovedFirst) {
   // Two squares joined by a bridge, a chain dangling: two squares (a face walk with the bridges
   // would be longer), three bridges.
-  const PlanarFaces f = faces_of(testing::two_squares_bridge_and_chain());
+  const PlanarFaces f = faces_of(test::two_squares_bridge_and_chain());
   EXPECT_EQ(sizes_of(f), (std::map<int, int>{{4, 2}}));
   EXPECT_EQ(f.n_bridges(), 3);
 }
 
 TEST(PlanarFaces, CutVertexBowTieGivesTwoTriangles) {
-  const PlanarFaces f = faces_of(testing::bow_tie());
+  const PlanarFaces f = faces_of(test::bow_tie());
   EXPECT_EQ(sizes_of(f), (std::map<int, int>{{3, 2}}));
   EXPECT_EQ(f.n_outer(), 1);  // one component, one outer walk of 6 edges
 }
@@ -178,7 +175,7 @@ TEST(PlanarFaces, EulerHoldsOnRandomPlanarPackings) {
   // Bounded faces = E - V' + C' after bridge removal (V', C': non-isolated vertices and
   // components with an edge); the face walk must find exactly that many polygons.
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const Graph g = Graph::from_packing(testing::random_planar_packing(seed, 18.0, 18.0, 4000));
+    const Graph g = Graph::from_packing(test::random_planar_packing(seed, 18.0, 18.0, 4000));
     const PlanarFaces f = faces_of(g);
     ASSERT_GT(f.reduced_edges(), 100);
     EXPECT_EQ(static_cast<int>(f.polygons().size()),

@@ -13,9 +13,9 @@ namespace gn::network {
 namespace {
 
 using Method = AllPairsShortestPaths::Method;
-using testing::cycle_edges;
-using testing::graph_of;
-using testing::packing_of;
+using test::cycle_edges;
+using test::graph_of;
+using test::packing_of;
 
 PathStats paths_of(const Graph& g, Method m) {
   AllPairsShortestPaths a(g, m);
@@ -74,7 +74,7 @@ TEST_P(AllPairs, PathGraph) {
 TEST_P(AllPairs, CycleGraph) {
   // C_n: total n * floor(n^2/4) / 2, D = floor(n/2).
   for (const int n : {3, 4, 7, 10, 101}) {
-    const PathStats s = paths_of(graph_of(testing::ngon(n, n), cycle_edges(0, n)), GetParam());
+    const PathStats s = paths_of(graph_of(test::ngon(n, n), cycle_edges(0, n)), GetParam());
     const auto un = static_cast<std::uint64_t>(n);
     EXPECT_EQ(s.sum_dist, cycle_sum(un)) << n;
     EXPECT_EQ(s.diameter, n / 2) << n;
@@ -87,7 +87,7 @@ TEST_P(AllPairs, SquareGridGraph) {
   // a x b grid: d = |dx| + |dy|. Over ordered pairs the x part is b^2 * 2 S(a) with S the path
   // sum, the y part a^2 * 2 S(b); unordered: b^2 S(a) + a^2 S(b). D = a + b - 2.
   for (const auto& [a, b] : std::vector<std::pair<int, int>>{{2, 2}, {5, 3}, {13, 40}}) {
-    const Graph g = Graph::from_packing(packing_of(testing::square_grid(a, b), 0.5, 1.01));
+    const Graph g = Graph::from_packing(packing_of(test::square_grid(a, b), 0.5, 1.01));
     const PathStats s = paths_of(g, GetParam());
     const auto ua = static_cast<std::uint64_t>(a);
     const auto ub = static_cast<std::uint64_t>(b);
@@ -101,8 +101,7 @@ TEST_P(AllPairs, SquareTorus) {
   // C_a x C_b: as for the grid with cycle sums, b^2 T(a) + a^2 T(b); D = a/2 + b/2.
   const int a = 6;
   const int b = 9;
-  const Graph g =
-      Graph::from_packing(packing_of(testing::square_grid(a, b), 0.5, 1.01, Vec2(a, b)));
+  const Graph g = Graph::from_packing(packing_of(test::square_grid(a, b), 0.5, 1.01, Vec2(a, b)));
   ASSERT_EQ(g.n_edges(), 2 * a * b);
   const PathStats s = paths_of(g, GetParam());
   EXPECT_EQ(s.sum_dist, 81U * cycle_sum(6) + 36U * cycle_sum(9));
@@ -115,7 +114,7 @@ TEST_P(AllPairs, TriangularPatchByDisplacementCounting) {
   // (a - |di|)(b - |dj|) ordered pairs with displacement (di, dj); sum over displacements.
   const int a = 9;
   const int b = 7;
-  const Graph g = Graph::from_packing(packing_of(testing::triangular_grid(a, b), 0.5, 1.01));
+  const Graph g = Graph::from_packing(packing_of(test::triangular_grid(a, b), 0.5, 1.01));
   std::uint64_t ordered = 0;
   for (int di = -(a - 1); di < a; ++di) {
     for (int dj = -(b - 1); dj < b; ++dj) {
@@ -131,7 +130,7 @@ TEST_P(AllPairs, TriangularPatchByDisplacementCounting) {
 
 TEST_P(AllPairs, StarAndCompleteGraph) {
   // Star with n leaves: n pairs at 1, C(n,2) pairs at 2: sum n + n(n-1) = n^2, D = 2.
-  std::vector<Vec2> pts = testing::ngon(10, 1.0);
+  std::vector<Vec2> pts = test::ngon(10, 1.0);
   pts.emplace_back(0, 0);
   std::vector<std::pair<int, int>> e;
   for (int k = 0; k < 10; ++k) e.emplace_back(10, k);
@@ -143,7 +142,7 @@ TEST_P(AllPairs, StarAndCompleteGraph) {
   for (int i = 0; i < 6; ++i) {
     for (int j = i + 1; j < 6; ++j) k6.emplace_back(i, j);
   }
-  s = paths_of(graph_of(testing::ngon(6, 1.0), k6), GetParam());
+  s = paths_of(graph_of(test::ngon(6, 1.0), k6), GetParam());
   EXPECT_EQ(s.sum_dist, 15U);
   EXPECT_EQ(s.n_pairs, 15U);
   EXPECT_EQ(s.diameter, 1);
@@ -167,8 +166,8 @@ TEST_P(AllPairs, AgreesWithFloydWarshallOnRandomGraphs) {
   int seed = 1;
   for (const int n : {1, 10, 63, 64, 65, 127, 128, 129, 300}) {
     for (const double mean_deg : {0.5, 1.5, 3.0, 8.0}) {
-      const Graph g = testing::random_graph(static_cast<std::uint64_t>(seed++), n,
-                                            n > 1 ? mean_deg / (n - 1) : 0.0);
+      const Graph g = test::random_graph(static_cast<std::uint64_t>(seed++), n,
+                                         n > 1 ? mean_deg / (n - 1) : 0.0);
       EXPECT_EQ(paths_of(g, GetParam()), floyd_warshall(g)) << "n " << n << " deg " << mean_deg;
     }
   }

@@ -47,7 +47,7 @@ void expect_same_topology(const SnapshotReport& a, const SnapshotReport& b) {
 }
 
 TEST(SnapshotAnalysis, InvariantUnderTranslationAndRotation) {
-  const Packing p = testing::random_planar_packing(11, 20.0, 20.0, 10000);
+  const Packing p = test::random_planar_packing(11, 20.0, 20.0, 10000);
   const SnapshotReport base = analyse(p);
   ASSERT_GT(base.polygons.total, 50);
   ASSERT_EQ(base.force_networks.size(), 31U);
@@ -67,8 +67,8 @@ TEST(SnapshotAnalysis, PeriodicPackingInvariantUnderTranslationWithWrap) {
   // A triangular torus with a few contacts removed, shifted by a non-lattice vector and wrapped.
   const int a = 8;
   const int b = 6;
-  const Vec2 box(a, b * testing::kRowHeight);
-  Packing p = testing::packing_of(testing::triangular_grid(a, b, true), 0.5, 1.01, box);
+  const Vec2 box(a, b * test::kRowHeight);
+  Packing p = test::packing_of(test::triangular_grid(a, b, true), 0.5, 1.01, box);
   for (std::size_t k = 0; k < p.contacts.size(); k += 5) p.contacts[k].fn = 0.0;
   const SnapshotReport base = analyse(p);
   Packing q = p;
@@ -82,7 +82,7 @@ TEST(SnapshotAnalysis, PeriodicPackingInvariantUnderTranslationWithWrap) {
 TEST(SnapshotAnalysis, RegionsSeparateContactAndForceMetrics) {
   // 4 x 6 square grid; contact region: rows y <= 2 (12 grains, 17 edges); force region: rows
   // 3..5 (12 grains, 17 edges). Sigma only counts grains of the force region.
-  Packing p = testing::packing_of(testing::square_grid(4, 6), 0.5, 1.01);
+  Packing p = test::packing_of(test::square_grid(4, 6), 0.5, 1.01);
   AnalysisConfig cfg;
   cfg.contact_region = Region::slab(-1.0, 2.0);
   cfg.force_region = Region::slab(2.5, 10.0);
@@ -98,7 +98,7 @@ TEST(SnapshotAnalysis, RegionsSeparateContactAndForceMetrics) {
 TEST(SnapshotAnalysis, ReusedFullNetworkMatchesDirectComputation) {
   // With one region and all F_n > 0 the contact metrics are taken from the f* = 0 row; they
   // must equal a direct computation on the contact graph.
-  const Packing p = testing::random_planar_packing(5, 15.0, 15.0, 5000);
+  const Packing p = test::random_planar_packing(5, 15.0, 15.0, 5000);
   const SnapshotReport r = analyse(p);
   const Graph g = Graph::from_packing(p);
   const NetworkMetrics direct = measure_network(g);
@@ -111,7 +111,7 @@ TEST(SnapshotAnalysis, ReusedFullNetworkMatchesDirectComputation) {
 }
 
 TEST(SnapshotAnalysis, EulerViolationPropagatesAsRuntimeError) {
-  const Packing p = testing::packing_of({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, 0.75, 1.5);
+  const Packing p = test::packing_of({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, 0.75, 1.5);
   EXPECT_THROW(analyse(p), RuntimeError);
 }
 

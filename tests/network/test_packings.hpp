@@ -12,7 +12,7 @@
 #include "gn/network/graph.hpp"
 #include "gn/network/packing.hpp"
 
-namespace gn::network::testing {
+namespace gn::network::test {
 
 inline const double kRowHeight = std::sqrt(3.0) / 2.0;
 
@@ -96,7 +96,7 @@ inline Packing random_planar_packing(std::uint64_t seed, double w, double h, int
     if (free) pts.push_back(q);
   }
   Packing p = packing_of(pts, 0.5, cutoff);
-  for (ContactRecord& c : p.contacts) c.fn = rng.uniform(0.0, 2.0);
+  for (PackingContact& c : p.contacts) c.fn = rng.uniform(0.0, 2.0);
   return p;
 }
 
@@ -173,4 +173,4 @@ inline Graph random_graph(std::uint64_t seed, int n, double prob) {
   return graph_of(pts, edges);
 }
 
-}  // namespace gn::network::testing
+}  // namespace gn::network::test

@@ -10,8 +10,8 @@
 namespace gn::store {
 namespace {
 
-using gn::testing::read_bytes;
-using gn::testing::TempDir;
+using gn::test::read_bytes;
+using gn::test::TempDir;
 
 std::int64_t pragma(Database& db, const char* name) {
   Statement st(db, std::string("PRAGMA ") + name);
@@ -22,7 +22,7 @@ std::int64_t pragma(Database& db, const char* name) {
 TEST(Database, NewFileGetsSchemaVersionApplicationIdAndWal) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
-  EXPECT_EQ(pragma(db, "user_version"), 3);  // 001_initial + 002_network + 003_compress
+  EXPECT_EQ(pragma(db, "user_version"), 4);  // 001_initial .. 004_sigma_sign
   EXPECT_EQ(pragma(db, "application_id"), kApplicationId);
   EXPECT_EQ(pragma(db, "foreign_keys"), 1);
   Statement mode(db, "PRAGMA journal_mode");
@@ -54,7 +54,7 @@ TEST(Database, RefusesAFileThatIsNotADatabaseAndLeavesItUnchanged) {
   TempDir dir;
   const std::string path = dir.file("notes.txt");
   const std::string text = "x,y,r\n1,2,0.5\n";  // anything that is not an SQLite header
-  gn::testing::write_bytes(path, text + std::string(5000, 'z'));
+  gn::test::write_bytes(path, text + std::string(5000, 'z'));
   const std::string before = read_bytes(path);
   EXPECT_THROW(Database(path, OpenMode::ReadWrite), UsageError);
   EXPECT_EQ(read_bytes(path), before);

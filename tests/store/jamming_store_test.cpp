@@ -10,7 +10,7 @@
 namespace gn::store {
 namespace {
 
-using gn::testing::TempDir;
+using gn::test::TempDir;
 
 JammingProbeRow probe(std::int64_t run, const char* kind, double phi, bool jammed) {
   JammingProbeRow p;

@@ -1,5 +1,5 @@
 // Analyses and metric rows: exact round trips, pending snapshots, atomic batches, cascades,
-// migration of a version-1 database.
+// migration of a version-1 database and of a version-3 one holding Sigma of the old sign.
 #include "gn/store/metric_store.hpp"
 
 #include <gtest/gtest.h>
@@ -16,7 +16,7 @@
 namespace gn::store {
 namespace {
 
-using gn::testing::TempDir;
+using gn::test::TempDir;
 
 std::int64_t add_snapshot(Database& db, std::int64_t run, std::int64_t seq) {
   Snapshot s;
@@ -184,10 +184,70 @@ TEST(MetricStore, AVersionOneDatabaseIsMigratedKeepingItsSnapshots) {
     EXPECT_THROW(Database(path, OpenMode::ReadOnly), UsageError);
   }
   Database db(path, OpenMode::ReadWrite);
-  EXPECT_EQ(db.schema_version(), 3);
+  EXPECT_EQ(db.schema_version(), 4);
   MetricStore store(db);
   const auto a = store.ensure_analysis("a", "v").analysis_id;
   EXPECT_EQ(store.pending_snapshots(a, std::nullopt), (std::vector<std::int64_t>{1}));
+}
+
+TEST(MetricStore, AVersionThreeDatabaseGetsSigmaCompressionPositiveAndKeepsEverythingElse) {
+  // Versions 2-3 stored Sigma negative under compression; 004_sigma_sign.sql negates the stored
+  // rows. A version-3 database built by hand from schemas/001..003 with one analysed snapshot.
+  TempDir dir;
+  const std::string path = dir.file("v3.db");
+  NetworkMetricsRow old;
+  old.n_nodes = 7;
+  old.n_edges = 12;
+  old.mean_degree = 24.0 / 7.0;
+  old.n_components = 1;
+  old.giant_size = 7;
+  old.sum_dist = 30;
+  old.n_pairs = 21;
+  old.mean_path = 30.0 / 21.0;
+  old.diameter = 2;
+  old.mean_fn = 1.5;
+  old.sigma_xx = -10.25;
+  old.sigma_xy = 0.125;
+  old.sigma_yx = -0.5;
+  old.sigma_yy = -9.25;
+  old.sigma_trace = -19.5;
+  {
+    std::string sql;
+    for (const char* f : {"001_initial.sql", "002_network.sql", "003_compress.sql"}) {
+      std::ifstream in(std::string(GN_SOURCE_DIR) + "/schemas/" + f);
+      sql.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+      ASSERT_FALSE(sql.empty()) << f;
+    }
+    sqlite3* raw = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(raw, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+    const std::string rows = fmt::format(
+        "PRAGMA application_id = {}; PRAGMA user_version = 3;"
+        " INSERT INTO runs (run_id, tool, uuid, seed, code_version, created_at, status,"
+        " params_key, host, pid) VALUES (1, 'tapsim', 'u', 1, 'v', 't', 'finished', '', 'h', 1);"
+        " INSERT INTO snapshots (run_id, seq, gamma, phi, sim_time, steps, relax_time,"
+        " n_particles, n_contacts, n_rattlers, flags, box_width) VALUES (1, 0, 0, 0.8, 0, 0, 0,"
+        " 0, 0, 0, 0, 3.0);"
+        " INSERT INTO analyses VALUES (1, 'a', 't', 'v');"
+        " INSERT INTO network_metrics VALUES (1, 1, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {},"
+        " {}, {}, {})",
+        kApplicationId, old.n_nodes, old.n_edges, old.mean_degree, old.n_components, old.giant_size,
+        old.sum_dist, old.n_pairs, old.mean_path, old.diameter, old.mean_fn, old.sigma_xx,
+        old.sigma_xy, old.sigma_yx, old.sigma_yy, old.sigma_trace);
+    ASSERT_EQ(sqlite3_exec(raw, rows.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(raw);
+  }
+  Database db(path, OpenMode::ReadWrite);
+  EXPECT_EQ(db.schema_version(), 4);
+  const auto m = MetricStore(db).read(1, 1);
+  ASSERT_TRUE(m.has_value());
+  NetworkMetricsRow expected = old;
+  expected.sigma_xx = 10.25;
+  expected.sigma_xy = -0.125;
+  expected.sigma_yx = 0.5;
+  expected.sigma_yy = 9.25;
+  expected.sigma_trace = 19.5;
+  EXPECT_EQ(m->network, expected);
 }
 
 }  // namespace

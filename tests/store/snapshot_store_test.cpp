@@ -15,7 +15,7 @@
 namespace gn::store {
 namespace {
 
-using gn::testing::TempDir;
+using gn::test::TempDir;
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 

@@ -8,7 +8,7 @@
 #include <iterator>
 #include <string>
 
-namespace gn::testing {
+namespace gn::test {
 
 /// A fresh directory under the system temp dir, removed with its contents at scope exit.
 class TempDir {
@@ -35,4 +35,4 @@ inline void write_bytes(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
 
-}  // namespace gn::testing
+}  // namespace gn::test

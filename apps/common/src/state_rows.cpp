@@ -54,11 +54,4 @@ std::vector<dem::ContactRecord> contacts_from_rows(const std::vector<store::Cont
   return out;
 }
 
-double mean_contact_number(const std::vector<dem::ContactRecord>& contacts, std::size_t n) {
-  if (n == 0) return 0.0;
-  std::size_t edges = 0;
-  for (const auto& c : contacts) edges += c.j >= 0 ? 1 : 0;
-  return 2.0 * static_cast<double>(edges) / static_cast<double>(n);
-}
-
 }  // namespace gn::app

@@ -141,7 +141,7 @@ CsvPacking read_packing_csv(std::istream& disks, std::string_view disks_name,
   while (ct.next_row()) {
     const std::int64_t i = ct.integer(c_i, "i");
     const std::int64_t j = ct.integer(c_j, "j");
-    ContactRecord c;
+    PackingContact c;
     c.fn = ct.number(c_fn, "fn");
     c.ft = c_ft >= 0 ? ct.number(c_ft, "ft") : 0.0;
     if (c.fn < 0.0) ct.fail("normal force fn = {} is negative", c.fn);

@@ -1,4 +1,4 @@
-// Force moment tensor from contact forces and contact geometry.
+// Force moment tensor from contact forces and contact geometry (compression positive).
 #include "gn/network/force_moment.hpp"
 
 #include <cmath>
@@ -15,7 +15,7 @@ Vec2 minimum_image(Vec2 d, const std::optional<Vec2>& box) {
   return d;
 }
 
-Vec2 force_on_i(const ContactRecord& c, const Vec2& n) {
+Vec2 force_on_i(const PackingContact& c, const Vec2& n) {
   const Vec2 t(-n.y(), n.x());
   return c.fn * n + c.ft * t;
 }
@@ -29,7 +29,7 @@ void ForceMomentTensor::run() {
   n_wall_skipped_ = 0;
   const Packing& p = packing_;
   const auto inside = [&](int g) { return region_.contains(p.x[g], p.y[g]); };
-  for (const ContactRecord& c : p.contacts) {
+  for (const PackingContact& c : p.contacts) {
     const bool in_i = inside(c.i);
     const Vec2 xi(p.x[c.i], p.y[c.i]);
     if (c.j < 0) {
@@ -40,7 +40,7 @@ void ForceMomentTensor::run() {
       }
       const Vec2 r = minimum_image(*c.point - xi, p.periodic_box);
       const Vec2 n = -r.normalized();
-      sigma_ += r * force_on_i(c, n).transpose();
+      sigma_ -= r * force_on_i(c, n).transpose();
       ++n_contacts_;
       continue;
     }
@@ -52,8 +52,8 @@ void ForceMomentTensor::run() {
     const Vec2 ri = c.point ? minimum_image(*c.point - xi, p.periodic_box)
                             : Vec2(-(p.r[c.i] - 0.5 * (p.r[c.i] + p.r[c.j] - dist)) * n);
     const Vec2 f = force_on_i(c, n);
-    if (in_i) sigma_ += ri * f.transpose();
-    if (in_j) sigma_ -= (ri - d) * f.transpose();
+    if (in_i) sigma_ -= ri * f.transpose();
+    if (in_j) sigma_ += (ri - d) * f.transpose();
     ++n_contacts_;
   }
 }

@@ -106,7 +106,7 @@ Graph Graph::from_packing(const Packing& packing, const Region& region) {
   }
   std::vector<Edge> edges;
   edges.reserve(packing.contacts.size());
-  for (const ContactRecord& c : packing.contacts) {
+  for (const PackingContact& c : packing.contacts) {
     if (c.j < 0 || node_of[c.i] < 0 || node_of[c.j] < 0) continue;
     if (packing.periodic_box) {
       const double reach = 2.0 * (packing.r[c.i] + packing.r[c.j]);

@@ -31,7 +31,7 @@ void validate(const Packing& p) {
   }
   const int ni = static_cast<int>(n);
   for (std::size_t k = 0; k < p.contacts.size(); ++k) {
-    const ContactRecord& c = p.contacts[k];
+    const PackingContact& c = p.contacts[k];
     if (c.i < 0 || c.i >= ni || c.j >= ni) {
       usage_error("packing: contact {} ({}, {}) refers to a grain outside 0..{}", k, c.i, c.j,
                   ni - 1);
@@ -48,7 +48,7 @@ void validate(const Packing& p) {
 std::size_t canonicalize_contacts(Packing& p) {
   // Key: unordered grain pair (lo, hi), or (grain, wall id) for walls; a wall id, cast to
   // 32 unsigned bits, is >= 2^31 and so never collides with a grain index.
-  const auto key = [](const ContactRecord& c) {
+  const auto key = [](const PackingContact& c) {
     const int a = c.j >= 0 && c.j < c.i ? c.j : c.i;
     const int b = c.j >= 0 && c.j < c.i ? c.i : c.j;
     return (std::uint64_t{static_cast<std::uint32_t>(a)} << 32U) |
@@ -56,9 +56,9 @@ std::size_t canonicalize_contacts(Packing& p) {
   };
   std::unordered_map<std::uint64_t, std::size_t> kept;
   kept.reserve(p.contacts.size());
-  std::vector<ContactRecord> out;
+  std::vector<PackingContact> out;
   out.reserve(p.contacts.size());
-  for (const ContactRecord& c : p.contacts) {
+  for (const PackingContact& c : p.contacts) {
     const auto [it, inserted] = kept.try_emplace(key(c), out.size());
     if (inserted) {
       out.push_back(c);

@@ -16,7 +16,4 @@ std::vector<store::ContactRow> contact_rows(const std::vector<dem::ContactRecord
 dem::Particles particles_from_rows(const std::vector<store::ParticleRow>& rows, double density);
 std::vector<dem::ContactRecord> contacts_from_rows(const std::vector<store::ContactRow>& rows);
 
-/// Z = 2 E / N over the grain-grain contacts (j >= 0) of n grains (0 for n = 0).
-double mean_contact_number(const std::vector<dem::ContactRecord>& contacts, std::size_t n);
-
 }  // namespace gn::app

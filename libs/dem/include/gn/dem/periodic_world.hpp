@@ -29,8 +29,9 @@ struct PeriodicConfig {
 };
 
 /// Stress of the contact network, sigma_ab = (1/A) sum_c l_a F_b over grain-grain contacts,
-/// l = r_i - r_j (minimum image) and F the force on i. Repulsive contacts give a positive
-/// trace. The kinetic part is not included (the packings stored are at rest).
+/// l = r_i - r_j (minimum image) and F the force on i: compression positive, the project's one
+/// convention (docs/network.md), so a jammed packing has P > 0. The kinetic part is not
+/// included (the packings stored are at rest).
 struct Stress {
   double xx = 0.0, xy = 0.0, yx = 0.0, yy = 0.0;
   [[nodiscard]] double trace() const { return xx + yy; }

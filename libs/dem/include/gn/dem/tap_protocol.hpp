@@ -9,12 +9,22 @@
 
 namespace gn::dem {
 
+/// The paper's "nu = pi/2 (g/d)^1/2" read as the angular frequency: 2 pi nu = pi/2, so
+/// nu = 0.25 [sqrt(g/d)], A = 4 Gamma / pi^2 and the half-sine lasts 2 sqrt(d/g). Why this
+/// reading and not the literal nu = pi/2 (2 pi nu = pi^2, a half-sine of 1/pi = 0.32 sqrt(d/g)):
+/// only it gives the paper's Fig. 1, a minimum of phi near Gamma = 4 with denser states on both
+/// sides (docs/studies/tapping-protocol.md §8); the literal one is kLiteralPaperNu.
+inline constexpr double kPaperNu = 0.25;
+/// The paper's "nu = pi/2" taken literally as the nu of sin(2 pi nu t) (studies only).
+inline constexpr double kLiteralPaperNu = 0.5 * std::numbers::pi;
+
 /// One tap: y_box(t) = A sin(2 pi nu t) for 0 <= t <= 1/(2 nu), then rest at 0.
 struct TapParams {
-  double gamma = 4.0;                  ///< Gamma = A (2 pi nu)^2 / g
-  double nu = 0.5 * std::numbers::pi;  ///< frequency [sqrt(g/d)]; paper: pi/2
+  double gamma = 4.0;    ///< Gamma = A (2 pi nu)^2 / g
+  double nu = kPaperNu;  ///< frequency [sqrt(g/d)] of sin(2 pi nu t); see kPaperNu
 
-  /// Amplitude A [d] for gravity g: A = Gamma g / (2 pi nu)^2 (= Gamma / pi^4 for the paper).
+  /// Amplitude A [d] for gravity g: A = Gamma g / (2 pi nu)^2 (= 4 Gamma / pi^2 for kPaperNu,
+  /// Gamma / pi^4 for kLiteralPaperNu).
   [[nodiscard]] double amplitude(double g) const {
     const double w = 2.0 * std::numbers::pi * nu;
     return gamma * g / (w * w);

@@ -1,4 +1,5 @@
-// The force moment tensor Sigma = sum_c r_c (x) F_c over the grains of a region.
+// The force moment tensor Sigma = -sum_c r_c (x) F_c over the grains of a region (compression
+// positive).
 #pragma once
 
 #include "gn/core/vec.hpp"
@@ -7,8 +8,14 @@
 
 namespace gn::network {
 
-/// Sigma_ab = sum over grains g in the region, over the contacts c of g, of r_a F_b, with r the
-/// vector from the centre of g to the contact point and F the contact force ON g.
+/// Sigma_ab = - sum over grains g in the region, over the contacts c of g, of r_a F_b, with r
+/// the vector from the centre of g to the contact point and F the contact force ON g.
+///
+/// Sign: compression positive (docs/network.md). A repulsive contact pushes g away from the
+/// contact point, so r and F are anti-parallel and r_a F_b alone is negative; the minus makes a
+/// compressed packing's trace positive (Sigma = p A I for an isotropic pressure p on area A),
+/// the sign of dem::Stress. For a grain pair the two terms add to l_a F_b with l = x_i - x_j and
+/// F the force on i.
 ///
 /// Geometry: for a grain pair, n is the unit vector from j to i (minimum image), t = (-n_y, n_x),
 /// the force on i is F_n n + F_t t and on j its opposite; the contact point is the record's
@@ -17,10 +24,6 @@ namespace gn::network {
 /// grains that lies in the region, whatever the region of the other. A wall contact needs its
 /// `point` (its normal is then the unit vector from the point to the centre); without one it is
 /// skipped and counted in n_wall_skipped().
-///
-/// Sign: with repulsive forces r and F are anti-parallel, so a compressed packing has a NEGATIVE
-/// trace (Sigma = -p A I for an isotropic pressure p on area A). Negate for the
-/// compression-positive convention.
 ///
 /// The packing must be canonical (each contact listed once, see canonicalize_contacts()).
 class ForceMomentTensor {

@@ -9,8 +9,10 @@
 
 namespace gn::network {
 
-/// One contact as stored by a simulator. Grains are referred to by their index in Packing.
-struct ContactRecord {
+/// One contact of a Packing, as a simulator stores it (the network layer's own type: the DEM's is
+/// dem::ContactRecord, the database's store::ContactRow). Grains are referred to by their index
+/// in Packing.
+struct PackingContact {
   int i = 0;        ///< grain index (0 .. n-1)
   int j = 0;        ///< other grain index, or negative for a wall (never an edge)
   double fn = 0.0;  ///< normal force magnitude on i, F_n >= 0 (force units)
@@ -27,7 +29,7 @@ struct ContactRecord {
 /// each grain pair and each (grain, wall) pair at most once; canonicalize_contacts() makes it so.
 struct Packing {
   std::vector<double> x, y, r;
-  std::vector<ContactRecord> contacts;
+  std::vector<PackingContact> contacts;
   /// Periodic box (Lx, Ly) for packings made in a periodic cell: edge vectors use the minimum
   /// image. Absent for walled boxes.
   std::optional<Vec2> periodic_box;

@@ -1,0 +1,12 @@
+-- granular-networks results database, schema version 4: the force moment tensor is stored
+-- compression positive. Applied by gn::store on top of version 3 inside one transaction (3 -> 4).
+-- Versions 2 and 3 stored network_metrics.sigma_* as Sigma_ab = sum over grains g, over the
+-- contacts c of g, of r_a F_b (r from the centre of g to the contact point, F the force on g),
+-- which is negative under compression. From this version on netan stores Sigma_ab = -sum r_a F_b,
+-- positive under compression (Tr Sigma > 0 for a loaded bed), the sign of compress's stress
+-- (snapshots.pressure > 0 for a jammed packing); docs/network.md states the convention. The rows
+-- already stored are negated here, so that one database holds one convention whichever netan
+-- wrote them.
+UPDATE network_metrics
+   SET sigma_xx = -sigma_xx, sigma_xy = -sigma_xy, sigma_yx = -sigma_yx, sigma_yy = -sigma_yy,
+       sigma_trace = -sigma_trace;
