@@ -1,24 +1,21 @@
 // netan analyze: every stored snapshot not yet analysed with these parameters -> metric tables.
 //
-// Parallelism: each worker thread has its own read-only connection (WAL lets readers run beside
-// the writer), takes the next snapshot index from an atomic counter, and leaves its result in
-// that snapshot's slot. The main thread writes the slots strictly in snapshot-id order, several
-// finished snapshots per transaction, so the rows (and which snapshots are stored when an error
+// Parallelism (gn::app::ordered_parallel): each worker thread has its own read-only connection
+// (WAL lets readers run beside the writer) and takes the next snapshot as it becomes free; the
+// main thread writes the results strictly in snapshot-id order, several finished snapshots per
+// transaction, so the rows (and which snapshots are stored when an error
 // stops the run) do not depend on the number of jobs. Rejected: one transaction per snapshot
 // (an fsync each, ~1000/s at best) and reading everything first (memory grows with the run).
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <atomic>
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
@@ -26,6 +23,7 @@
 
 #include "command_options.hpp"
 #include "commands.hpp"
+#include "gn/app/ordered_parallel.hpp"
 #include "gn/app/progress.hpp"
 #include "gn/core/error.hpp"
 #include "gn/core/version.hpp"
@@ -110,93 +108,45 @@ store::SnapshotMetrics to_rows(const network::SnapshotReport& r, std::int64_t sn
   return m;
 }
 
-/// One snapshot's outcome: its rows, or the error that stopped its analysis.
-struct Slot {
-  bool done = false;
-  std::optional<store::SnapshotMetrics> metrics;
-  std::string error;
-};
-
 /// Analyses `ids` with `jobs` threads and writes them in id order; throws RuntimeError naming
 /// the first snapshot that fails (the snapshots before it stay stored). Returns the count written.
 std::size_t analyze_all(store::Database& db, const std::vector<std::int64_t>& ids,
                         const AnalysisParams& params, std::int64_t analysis_id, int jobs,
                         bool quiet) {
-  constexpr std::size_t kMaxBatch = 256;
-  constexpr auto kMaxCommitDelay = std::chrono::milliseconds(500);
-  const std::size_t n = ids.size();
-  std::vector<Slot> slots(n);
-  std::mutex mutex;
-  std::condition_variable ready;
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-
   // Connections are opened here so that an open failure is reported by the main thread.
   std::vector<std::unique_ptr<store::Database>> readers;
   for (int t = 0; t < jobs; ++t)
     readers.push_back(std::make_unique<store::Database>(db.path(), store::OpenMode::ReadOnly));
 
-  auto work = [&](store::Database& reader) {
-    store::SnapshotStore snapshots(reader);
-    for (std::size_t k = next++; k < n && !stop; k = next++) {
-      Slot slot;
-      try {
-        const store::Snapshot s = snapshots.read(ids[k]);
-        const network::Packing packing = packing_from_snapshot(s);
-        network::SnapshotAnalysis analysis(packing, params.config_for(s));
-        analysis.run();
-        slot.metrics = to_rows(analysis.report(), ids[k], analysis_id);
-      } catch (const std::exception& e) {
-        slot.error = e.what();
-      }
-      slot.done = true;
-      {
-        const std::lock_guard lock(mutex);
-        slots[k] = std::move(slot);
-      }
-      ready.notify_all();
+  /// The analysis of a snapshot failed (told apart from a failure to write the results).
+  struct Failed {
+    std::string what;
+  };
+  const auto analyse = [&](std::size_t k, int worker) {
+    try {
+      const store::Snapshot s = store::SnapshotStore(*readers[worker]).read(ids[k]);
+      const network::Packing packing = packing_from_snapshot(s);
+      network::SnapshotAnalysis analysis(packing, params.config_for(s));
+      analysis.run();
+      return to_rows(analysis.report(), ids[k], analysis_id);
+    } catch (const std::exception& e) {
+      throw Failed{e.what()};
     }
   };
-  std::vector<std::jthread> threads;
-  for (int t = 0; t < jobs; ++t) threads.emplace_back(work, std::ref(*readers[t]));
-  struct StopOnExit {  // destroyed before `threads`: workers stop, then are joined
-    std::atomic<bool>& flag;
-    ~StopOnExit() { flag = true; }
-  } stop_on_exit{stop};
-
   store::MetricStore metrics(db);
-  app::Progress progress("snapshots", 0, static_cast<std::int64_t>(n), 2.0, quiet);
+  app::Progress progress("snapshots", 0, static_cast<std::int64_t>(ids.size()), 2.0, quiet);
   std::size_t written = 0;
-  auto last_commit = std::chrono::steady_clock::now();
-  while (written < n) {
-    std::vector<store::SnapshotMetrics> batch;
-    bool failed = false;
-    {
-      std::unique_lock lock(mutex);
-      for (;;) {
-        std::size_t k = written + batch.size();
-        while (k < n && slots[k].done && slots[k].error.empty() && batch.size() < kMaxBatch) {
-          batch.push_back(std::move(*slots[k].metrics));
-          slots[k].metrics.reset();
-          ++k;
-        }
-        failed = k < n && slots[k].done && !slots[k].error.empty();
-        const bool due = std::chrono::steady_clock::now() - last_commit >= kMaxCommitDelay;
-        if (k == n || failed || batch.size() >= kMaxBatch || (due && !batch.empty())) break;
-        ready.wait_for(lock, std::chrono::milliseconds(50));
-      }
-    }
-    if (!batch.empty()) {
-      metrics.write(batch);
-      written += batch.size();
-      last_commit = std::chrono::steady_clock::now();
-      progress.update(static_cast<std::int64_t>(written),
-                      fmt::format("(last snapshot {})", ids[written - 1]));
-    }
-    if (failed) {  // slots[written] is the failed snapshot
-      runtime_error("snapshot {}: {} ({} earlier snapshots of this call are stored)", ids[written],
-                    slots[written].error, written);
-    }
+  const auto write = [&](std::size_t first, std::vector<store::SnapshotMetrics>& batch) {
+    metrics.write(batch);
+    written = first + batch.size();
+    progress.update(static_cast<std::int64_t>(written),
+                    fmt::format("(last snapshot {})", ids[written - 1]));
+  };
+  try {
+    app::ordered_parallel(ids.size(), jobs, analyse, write);
+  } catch (const Failed& f) {  // ids[written] is the failed snapshot
+    runtime_error("snapshot {}: {} ({} earlier snapshots of this call are stored)", ids[written],
+                  f.what, written);
   }
   return written;
 }

@@ -1,4 +1,6 @@
-# End-to-end tests of the tools as a user runs them (subprocesses, real databases).
+# End-to-end tests of the tools as a user runs them (subprocesses, real databases), and the
+# units of gn::app.
+gn_add_test(app_test SOURCES ordered_parallel_test.cpp LIBS gn::app)
 gn_add_test(apps_test SOURCES tapsim_cli_test.cpp LIBS gn::store)
 target_compile_definitions(apps_test PRIVATE GN_TAPSIM="$<TARGET_FILE:tapsim>")
 add_dependencies(apps_test tapsim)
