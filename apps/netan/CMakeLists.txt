@@ -10,4 +10,4 @@ gn_add_executable(netan
     stored_packing.cpp
     summary_command.cpp
     transient_command.cpp
-  DEPS gn::network gn::store gn::app Boost::program_options fmt::fmt Threads::Threads)
+  DEPS gn::network gn::dem gn::store gn::app Boost::program_options fmt::fmt Threads::Threads)

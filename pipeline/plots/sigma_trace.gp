@@ -1,5 +1,5 @@
 # Beyond the paper: trace of the force moment tensor in the force slab, against Gamma and phi.
-# Plotted as netan stores it (docs/network.md states the sign convention of Sigma).
+# netan stores Sigma compression positive (docs/network.md): Tr Sigma > 0 for a loaded bed.
 W = 1200; H = 500; @TERM
 set multiplot layout 1,2 title 'Force moment tensor: Tr Σ in the force slab (10 d high, 10 d above the floor); 95% CI'
 set ylabel 'Tr Σ [m g d]'

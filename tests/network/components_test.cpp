@@ -12,7 +12,7 @@
 namespace gn::network {
 namespace {
 
-using testing::graph_of;
+using test::graph_of;
 
 TEST(Components, CountsIsolatedNodesAndFindsTheGiant) {
   // Nodes 0-1-2 (path), 3-4 (edge), 5 and 6 isolated: 4 components, sizes 3, 2, 1, 1.
@@ -62,7 +62,7 @@ TEST(Components, RandomGraphsMatchAnIndependentUnionFind) {
   // smallest node, and the sizes, count and giant follow.
   for (const auto& [seed, prob] : {std::pair{7ULL, 0.003}, {8ULL, 0.006}, {9ULL, 0.008}}) {
     const int n = 200;
-    const Graph g = testing::random_graph(seed, n, prob);
+    const Graph g = test::random_graph(seed, n, prob);
     Components c(g);
     c.run();
     UnionFind uf(n);
