@@ -6,6 +6,8 @@ gn_add_executable(netan
     command_options.cpp
     export_command.cpp
     file_command.cpp
+    import_command.cpp
+    imported_snapshot.cpp
     render_command.cpp
     stored_packing.cpp
     summary_command.cpp

@@ -25,6 +25,9 @@ int summary_command(int argc, char** argv);
 int export_command(int argc, char** argv);
 /// `netan render`: one stored snapshot as an SVG picture of its networks (render_command.cpp).
 int render_command(int argc, char** argv);
+/// `netan import`: packings from other simulators' files into a results database
+/// (import_command.cpp).
+int import_command(int argc, char** argv);
 
 /// Every subcommand, in the order `netan --help` lists them. To add one, declare its function
 /// above and append it here.
@@ -38,6 +41,8 @@ inline constexpr Command kCommands[] = {
     {"render", "draw one stored snapshot (grains, contact and force networks, polygons) as SVG",
      render_command},
     {"file", "analyse one packing from CSV files (disks, contacts) and print JSON", file_command},
+    {"import", "store packings from LAMMPS dumps, extended XYZ or CSV files as snapshots",
+     import_command},
 };
 
 }  // namespace gn::netan

@@ -1,6 +1,7 @@
 // netan export: one stored snapshot for other tools.
-//   csv     PREFIX_disks.csv (id,x,y,r) and PREFIX_contacts.csv (i,j,fn,ft), what netan file reads
-//   extxyz  PREFIX.extxyz, extended XYZ (ASE, OVITO)
+//   csv     PREFIX_disks.csv (id,x,y,r) and PREFIX_contacts.csv (i,j,fn,ft,cx,cy), what netan
+//           file and netan import read
+//   extxyz  PREFIX.extxyz, extended XYZ (ASE, OVITO), and PREFIX_contacts.csv beside it
 //   lammps  PREFIX_grains.dump (dump custom) and PREFIX_contacts.dump (dump local), for OVITO
 // Doubles are written in the shortest form that reads back to the same value.
 #include <fmt/format.h>
@@ -40,19 +41,25 @@ fmt::ostream open_output(const std::string& path) {
   }
 }
 
+/// PREFIX_contacts.csv: every contact with its contact point (netan import needs the points of
+/// wall contacts for Sigma).
+std::string write_contacts_csv(const store::Snapshot& s, const std::string& prefix) {
+  const std::string contacts = prefix + "_contacts.csv";
+  auto out = open_output(contacts);
+  out.print("i,j,fn,ft,cx,cy\n");
+  for (const store::ContactRow& c : s.contacts)
+    out.print("{},{},{},{},{},{}\n", c.i, c.j, c.fn, c.ft, c.cx, c.cy);
+  return contacts;
+}
+
 std::vector<std::string> write_csv(const store::Snapshot& s, const std::string& prefix) {
-  const std::string disks = prefix + "_disks.csv", contacts = prefix + "_contacts.csv";
+  const std::string disks = prefix + "_disks.csv";
   {
     auto out = open_output(disks);
     out.print("id,x,y,r\n");
     for (const store::ParticleRow& p : s.particles) out.print("{},{},{},{}\n", p.id, p.x, p.y, p.r);
   }
-  {
-    auto out = open_output(contacts);
-    out.print("i,j,fn,ft\n");
-    for (const store::ContactRow& c : s.contacts) out.print("{},{},{},{}\n", c.i, c.j, c.fn, c.ft);
-  }
-  return {disks, contacts};
+  return {disks, write_contacts_csv(s, prefix)};
 }
 
 std::vector<std::string> write_extxyz(const store::Snapshot& s, const std::string& prefix) {
@@ -72,7 +79,7 @@ std::vector<std::string> write_extxyz(const store::Snapshot& s, const std::strin
     out.print("{} {} {} 0 {} {} {} 0 {} {} 0 {}\n", p.id, p.x, p.y, p.r, p.vx, p.vy, p.fx, p.fy,
               p.omega);
   }
-  return {path};
+  return {path, write_contacts_csv(s, prefix)};
 }
 
 /// LAMMPS atom ids start at 1: id = particle_id + 1. Types number the distinct radii, smallest
@@ -103,7 +110,7 @@ std::vector<std::string> write_lammps(const store::Snapshot& s, const std::strin
     for (const store::ContactRow& c : s.contacts) n += c.j >= 0 ? 1 : 0;
     auto out = open_output(contacts);
     out.print("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ENTRIES\n{}\n{}", s.meta.seq, n, bounds);
-    out.print("ITEM: ENTRIES c_1[1] c_1[2] c_1[3] c_1[4]\n");
+    out.print("ITEM: ENTRIES id1 id2 fn ft\n");
     for (const store::ContactRow& c : s.contacts) {
       if (c.j >= 0) out.print("{} {} {} {}\n", c.i + 1, c.j + 1, c.fn, c.ft);
     }
@@ -128,9 +135,9 @@ int export_command(int argc, char** argv) {
   if (!parse_options(
           argc, argv, opts,
           "Usage: netan export --db FILE --snapshot ID --format csv|extxyz|lammps [-o PREFIX]\n"
-          "  csv:    PREFIX_disks.csv (id,x,y,r), PREFIX_contacts.csv (i,j,fn,ft; j < 0 a wall:\n"
-          "          -1 floor, -2 left, -3 right), readable by netan file\n"
-          "  extxyz: PREFIX.extxyz (extended XYZ, z = 0)\n"
+          "  csv:    PREFIX_disks.csv (id,x,y,r), PREFIX_contacts.csv (i,j,fn,ft,cx,cy; j < 0 a\n"
+          "          wall: -1 floor, -2 left, -3 right), readable by netan file and netan import\n"
+          "  extxyz: PREFIX.extxyz (extended XYZ, z = 0) and PREFIX_contacts.csv\n"
           "  lammps: PREFIX_grains.dump (dump custom: id type x y z radius vx vy fx fy, ids from "
           "1)\n"
           "          and PREFIX_contacts.dump (dump local: i j fn ft, grain pairs only), e.g. for\n"

@@ -5,4 +5,5 @@ gn_add_library(core
     ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
     src/rng.cpp
     src/error.cpp
+    src/sha256.cpp
   PUBLIC_DEPS Eigen3::Eigen fmt::fmt)

@@ -14,5 +14,8 @@ gn_add_library(network
     src/force_moment.cpp
     src/snapshot_analysis.cpp
     src/csv_packing.cpp
+    src/import_frame.cpp
+    src/lammps_dump.cpp
+    src/extxyz.cpp
     src/json_report.cpp
   PUBLIC_DEPS gn::core)

@@ -659,7 +659,7 @@ TEST_F(NetanDb, ExtxyzAndLammpsFilesHaveOneLinePerGrainAndContact) {
   ASSERT_EQ(local.size(), 9 + pairs);
   EXPECT_EQ(local[2], "ITEM: NUMBER OF ENTRIES");
   EXPECT_EQ(local[3], std::to_string(pairs));
-  EXPECT_EQ(local[8], "ITEM: ENTRIES c_1[1] c_1[2] c_1[3] c_1[4]");
+  EXPECT_EQ(local[8], "ITEM: ENTRIES id1 id2 fn ft");  // the names netan import reads
   const auto entry = split(local[9], ' ');
   ASSERT_EQ(entry.size(), 4u);
   const auto pair = std::find_if(s.contacts.begin(), s.contacts.end(),

@@ -11,6 +11,7 @@ gn_add_test(network_test
     force_histogram_test.cpp
     force_moment_test.cpp
     csv_packing_test.cpp
+    packing_import_test.cpp
     json_report_test.cpp
     snapshot_analysis_test.cpp
   LIBS gn::network)

@@ -184,10 +184,15 @@ TEST(MetricStore, AVersionOneDatabaseIsMigratedKeepingItsSnapshots) {
     EXPECT_THROW(Database(path, OpenMode::ReadOnly), UsageError);
   }
   Database db(path, OpenMode::ReadWrite);
-  EXPECT_EQ(db.schema_version(), 3);
+  EXPECT_EQ(db.schema_version(), 4);
   MetricStore store(db);
   const auto a = store.ensure_analysis("a", "v").analysis_id;
+  // 004 rebuilds `runs`: the run's snapshot survives it, and cascades work again afterwards.
   EXPECT_EQ(store.pending_snapshots(a, std::nullopt), (std::vector<std::int64_t>{1}));
+  const auto imported = RunStore(db).create("import", 0, "v", {});
+  EXPECT_EQ(RunStore(db).get(imported)->tool, "import");
+  db.exec("DELETE FROM runs WHERE run_id = 1");
+  EXPECT_EQ(store.pending_snapshots(a, std::nullopt), (std::vector<std::int64_t>{}));
 }
 
 }  // namespace

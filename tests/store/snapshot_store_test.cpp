@@ -149,6 +149,21 @@ TEST(RunStore, FindsARunByExactlyItsParameters) {
   EXPECT_EQ(params_key(a), "gamma=4;n=512");
 }
 
+TEST(RunStore, FindsTheRunsOfAToolWithOneParameterValue) {
+  TempDir dir;
+  Database db(dir.file("r.db"), OpenMode::ReadWrite);
+  RunStore runs(db);
+  const auto first = runs.create("import", 0, "test", {{"content_sha256", "ab"}, {"files", "x"}});
+  runs.create("import", 0, "test", {{"content_sha256", "cd"}});
+  runs.create("tapsim", 1, "test", {{"content_sha256", "ab"}});
+  const auto second = runs.create("import", 0, "test", {{"content_sha256", "ab"}, {"files", "y"}});
+  const auto found = runs.find_by_param("import", "content_sha256", "ab");
+  ASSERT_EQ(found.size(), 2U);
+  EXPECT_EQ(found[0].run_id, first);
+  EXPECT_EQ(found[1].run_id, second);
+  EXPECT_TRUE(runs.find_by_param("import", "content_sha256", "ef").empty());
+}
+
 TEST(RunStore, ClaimRefusesARunOwnedByALiveProcessOnThisHost) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);

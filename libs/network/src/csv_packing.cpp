@@ -90,6 +90,8 @@ class CsvTable {
     return v;
   }
 
+  int line() const { return line_no_; }
+
   template <typename... Args>
   [[noreturn]] void fail(fmt::format_string<Args...> f, Args&&... args) const {
     usage_error("{}:{}: {}", name_, line_no_, fmt::format(f, std::forward<Args>(args)...));
@@ -106,9 +108,34 @@ class CsvTable {
 
 }  // namespace
 
+std::vector<CsvContact> read_contacts_csv(std::istream& contacts, std::string_view name) {
+  CsvTable ct(contacts, name);
+  const int c_i = ct.column("i", true);
+  const int c_j = ct.column("j", true);
+  const int c_fn = ct.column("fn", true);
+  const int c_ft = ct.column("ft", false);
+  const int c_cx = ct.column("cx", false);
+  const int c_cy = ct.column("cy", false);
+  if ((c_cx < 0) != (c_cy < 0)) usage_error("{}:1: header has only one of cx, cy", name);
+  std::vector<CsvContact> out;
+  while (ct.next_row()) {
+    CsvContact c;
+    c.i = ct.integer(c_i, "i");
+    c.j = ct.integer(c_j, "j");
+    c.fn = ct.number(c_fn, "fn");
+    c.ft = c_ft >= 0 ? ct.number(c_ft, "ft") : 0.0;
+    if (c_cx >= 0) c.point = Vec2(ct.number(c_cx, "cx"), ct.number(c_cy, "cy"));
+    if (c.fn < 0.0) ct.fail("normal force fn = {} is negative", c.fn);
+    c.line = ct.line();
+    out.push_back(c);
+  }
+  return out;
+}
+
 CsvPacking read_packing_csv(std::istream& disks, std::string_view disks_name,
                             std::istream& contacts, std::string_view contacts_name,
-                            std::optional<Vec2> periodic_box) {
+                            std::optional<Vec2> periodic_box,
+                            std::optional<double> default_radius) {
   CsvPacking out;
   Packing& p = out.packing;
   p.periodic_box = periodic_box;
@@ -118,13 +145,13 @@ CsvPacking read_packing_csv(std::istream& disks, std::string_view disks_name,
   const int c_id = dt.column("id", true);
   const int c_x = dt.column("x", true);
   const int c_y = dt.column("y", true);
-  const int c_r = dt.column("r", true);
+  const int c_r = dt.column("r", !default_radius);
   while (dt.next_row()) {
     const std::int64_t id = dt.integer(c_id, "id");
     if (id < 0) dt.fail("disk id {} is negative (negative ids mean walls in contacts)", id);
     const double x = dt.number(c_x, "x");
     const double y = dt.number(c_y, "y");
-    const double r = dt.number(c_r, "r");
+    const double r = c_r >= 0 ? dt.number(c_r, "r") : *default_radius;
     if (!(r > 0.0)) dt.fail("radius {} of disk {} must be > 0", r, id);
     if (!index_of.try_emplace(id, p.size()).second) dt.fail("duplicate disk id {}", id);
     out.ids.push_back(id);
@@ -133,30 +160,26 @@ CsvPacking read_packing_csv(std::istream& disks, std::string_view disks_name,
     p.r.push_back(r);
   }
 
-  CsvTable ct(contacts, contacts_name);
-  const int c_i = ct.column("i", true);
-  const int c_j = ct.column("j", true);
-  const int c_fn = ct.column("fn", true);
-  const int c_ft = ct.column("ft", false);
-  while (ct.next_row()) {
-    const std::int64_t i = ct.integer(c_i, "i");
-    const std::int64_t j = ct.integer(c_j, "j");
+  for (const CsvContact& row : read_contacts_csv(contacts, contacts_name)) {
+    const auto fail = [&](std::string_view what, std::int64_t id) {
+      usage_error("{}:{}: {} {}", contacts_name, row.line, what, id);
+    };
     ContactRecord c;
-    c.fn = ct.number(c_fn, "fn");
-    c.ft = c_ft >= 0 ? ct.number(c_ft, "ft") : 0.0;
-    if (c.fn < 0.0) ct.fail("normal force fn = {} is negative", c.fn);
-    const auto ii = index_of.find(i);
-    if (ii == index_of.end()) ct.fail("contact refers to unknown disk id i = {}", i);
+    c.fn = row.fn;
+    c.ft = row.ft;
+    c.point = row.point;
+    const auto ii = index_of.find(row.i);
+    if (ii == index_of.end()) fail("contact refers to unknown disk id i =", row.i);
     c.i = ii->second;
-    if (j < 0) {
+    if (row.j < 0) {
       // Keep the wall id: one grain may touch two walls (a corner), which are not duplicates.
-      if (j < std::numeric_limits<int>::min()) ct.fail("wall id j = {} is out of range", j);
-      c.j = static_cast<int>(j);
+      if (row.j < std::numeric_limits<int>::min()) fail("wall id out of range: j =", row.j);
+      c.j = static_cast<int>(row.j);
       ++out.wall_contacts;
     } else {
-      const auto jj = index_of.find(j);
-      if (jj == index_of.end()) ct.fail("contact refers to unknown disk id j = {}", j);
-      if (i == j) ct.fail("self-contact of disk {}", i);
+      const auto jj = index_of.find(row.j);
+      if (jj == index_of.end()) fail("contact refers to unknown disk id j =", row.j);
+      if (row.i == row.j) fail("self-contact of disk", row.i);
       c.j = jj->second;
     }
     p.contacts.push_back(c);

@@ -49,8 +49,8 @@ void ForceMomentTensor::run() {
     const Vec2 d = centre_separation(p, c.i, c.j);  // from i to j
     const double dist = d.norm();
     const Vec2 n = -d / dist;
-    const Vec2 ri = c.point ? minimum_image(*c.point - xi, p.periodic_box)
-                            : Vec2(-(p.r[c.i] - 0.5 * (p.r[c.i] + p.r[c.j] - dist)) * n);
+    const Vec2 ri =
+        c.point ? minimum_image(*c.point - xi, p.periodic_box) : pair_contact_offset(p, c.i, c.j);
     const Vec2 f = force_on_i(c, n);
     if (in_i) sigma_ += ri * f.transpose();
     if (in_j) sigma_ -= (ri - d) * f.transpose();

@@ -81,4 +81,11 @@ Vec2 centre_separation(const Packing& p, int a, int b) {
   return d;
 }
 
+Vec2 pair_contact_offset(const Packing& p, int i, int j) {
+  const Vec2 d = centre_separation(p, i, j);
+  const double dist = d.norm();
+  const Vec2 n = -d / dist;
+  return Vec2(-(p.r[i] - 0.5 * (p.r[i] + p.r[j] - dist)) * n);
+}
+
 }  // namespace gn::network

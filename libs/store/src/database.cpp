@@ -113,11 +113,15 @@ void Database::open_checked(OpenMode mode) {
   }
   exec("PRAGMA journal_mode = WAL");
   exec("PRAGMA synchronous = FULL");
-  exec("PRAGMA foreign_keys = ON");
-  if (ours && version == latest) return;
+  if (ours && version == latest) {
+    exec("PRAGMA foreign_keys = ON");
+    return;
+  }
 
   // Create or migrate under the write lock; re-read the version inside the transaction in
-  // case another process did it first.
+  // case another process did it first. Foreign keys stay off until the migration is committed
+  // (the pragma is a no-op inside a transaction): rebuilding a parent table (004) must not
+  // cascade to its children. A foreign-key check ends the migration instead.
   Transaction tx(*this);
   std::int64_t current = 0;
   {
@@ -128,9 +132,16 @@ void Database::open_checked(OpenMode mode) {
     current = st.column_int(0) == kApplicationId ? st.column_int(1) : 0;
   }
   for (auto v = current; v < latest; ++v) exec(detail::migrations()[static_cast<std::size_t>(v)]);
+  {
+    Statement fk(*this, "PRAGMA foreign_key_check");
+    if (fk.step())
+      runtime_error("database '{}': migration to schema {} broke a foreign key in table '{}'",
+                    path_, latest, fk.column_text(0));
+  }
   exec(fmt::format("PRAGMA application_id = {}", kApplicationId));
   exec(fmt::format("PRAGMA user_version = {}", latest));
   tx.commit();
+  exec("PRAGMA foreign_keys = ON");
 }
 
 Statement::Statement(Database& db, std::string_view sql) : db_(db) {

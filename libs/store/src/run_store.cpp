@@ -110,6 +110,18 @@ std::optional<RunRecord> RunStore::find(const std::string& tool, const Params& p
   return read_run(st);
 }
 
+std::vector<RunRecord> RunStore::find_by_param(const std::string& tool, const std::string& name,
+                                               const std::string& value) {
+  Statement st(db_, fmt::format("SELECT {} FROM runs WHERE tool = ? AND run_id IN "
+                                "(SELECT run_id FROM run_params WHERE name = ? AND value = ?) "
+                                "ORDER BY run_id",
+                                kRunColumns));
+  st.bind(1, tool).bind(2, name).bind(3, value);
+  std::vector<RunRecord> out;
+  while (st.step()) out.push_back(read_run(st));
+  return out;
+}
+
 std::optional<RunRecord> RunStore::get(std::int64_t run_id) {
   Statement st(db_, fmt::format("SELECT {} FROM runs WHERE run_id = ?", kRunColumns));
   st.bind(1, run_id);

@@ -50,4 +50,9 @@ std::size_t canonicalize_contacts(Packing& packing);
 /// Vector from the centre of grain a to the centre of grain b (minimum image if periodic).
 Vec2 centre_separation(const Packing& packing, int a, int b);
 
+/// Vector from the centre of grain i to the contact point of grains i and j when the simulator
+/// gives none: on the line of centres, in the middle of the overlap delta, at distance
+/// r_i - delta/2 from centre i (and r_j - delta/2 from centre j).
+Vec2 pair_contact_offset(const Packing& packing, int i, int j);
+
 }  // namespace gn::network

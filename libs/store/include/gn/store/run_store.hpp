@@ -41,6 +41,10 @@ class RunStore {
                       const Params& params);
   /// The most recent run of `tool` with exactly these parameters, if any.
   [[nodiscard]] std::optional<RunRecord> find(const std::string& tool, const Params& params);
+  /// Every run of `tool` with the parameter `name` = `value`, oldest first.
+  [[nodiscard]] std::vector<RunRecord> find_by_param(const std::string& tool,
+                                                     const std::string& name,
+                                                     const std::string& value);
   [[nodiscard]] std::optional<RunRecord> get(std::int64_t run_id);
   [[nodiscard]] Params params(std::int64_t run_id);
   /// Takes over a 'running' run for this process (after a crash). Throws RuntimeError if

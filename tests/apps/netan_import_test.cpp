@@ -1,0 +1,283 @@
+// netan import as a user runs it: the round trip export -> import -> analyze in every format,
+// importing twice, bad input, and a bed made by LAMMPS itself (tests/data/lammps) checked
+// against contacts counted here from the dump files.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "gn/network/force_moment.hpp"
+#include "gn/network/snapshot_analysis.hpp"
+#include "gn/store/database.hpp"
+#include "gn/store/metric_store.hpp"
+#include "gn/store/snapshot_store.hpp"
+#include "process.hpp"
+#include "temp_dir.hpp"
+
+namespace gn {
+namespace {
+
+using gn::testing::TempDir;
+using testing::run_process;
+
+testing::ProcessResult netan(const TempDir& dir, std::vector<std::string> args) {
+  args.insert(args.begin(), GN_NETAN);
+  return run_process(args, dir.file("netan"));
+}
+
+std::int64_t count_rows(const std::string& db_path, const std::string& sql) {
+  store::Database db(db_path, store::OpenMode::ReadOnly);
+  store::Statement st(db, sql);
+  EXPECT_TRUE(st.step());
+  return st.column_int(0);
+}
+
+/// The stored snapshot as a network packing, optionally without its wall contacts.
+network::Packing packing_of(const store::Snapshot& s, bool walls) {
+  network::Packing p;
+  for (const store::ParticleRow& g : s.particles) {
+    p.x.push_back(g.x);
+    p.y.push_back(g.y);
+    p.r.push_back(g.r);
+  }
+  for (const store::ContactRow& c : s.contacts) {
+    if (c.j < 0 && !walls) continue;
+    p.contacts.push_back(
+        {static_cast<int>(c.i), static_cast<int>(c.j), c.fn, c.ft, Vec2(c.cx, c.cy)});
+  }
+  return p;
+}
+
+/// A tapped bed of 24 grains, 4 taps, made once.
+class NetanImport : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    shared_ = new TempDir;
+    const auto r = run_process({GN_TAPSIM, "--db", shared_->file("bed.db"), "--n", "24", "--width",
+                                "4.39", "--gamma", "4", "--taps", "4", "-q"},
+                               shared_->file("tapsim"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  static void TearDownTestSuite() {
+    delete shared_;
+    shared_ = nullptr;
+  }
+  std::string copy_of_bed() const {
+    const std::string path = dir_.file("bed.db");
+    std::filesystem::copy_file(shared_->file("bed.db"), path);
+    return path;
+  }
+  static TempDir* shared_;
+  TempDir dir_;
+};
+TempDir* NetanImport::shared_ = nullptr;
+
+TEST_F(NetanImport, ExportThenImportThenAnalyzeGivesTheSameMetricRowsInEveryFormat) {
+  const std::string db = copy_of_bed();
+  // The whole bed as force region: Sigma then includes the wall contacts.
+  const std::vector<std::string> analyze = {"analyze", "--db", db, "--force-region", "whole", "-q"};
+  ASSERT_EQ(netan(dir_, analyze).exit_code, 0);
+  const std::int64_t original = 5;  // seq 4, after the last tap
+  const std::map<std::string, std::vector<std::string>> inputs = {
+      {"csv", {"_disks.csv", "_contacts.csv"}},
+      {"extxyz", {".extxyz", "_contacts.csv"}},
+      {"lammps", {"_grains.dump", "_contacts.dump"}}};
+  std::map<std::string, std::int64_t> imported;
+  for (const auto& [format, suffixes] : inputs) {
+    const std::string prefix = dir_.file("s_" + format);
+    auto r = netan(dir_, {"export", "--db", db, "--snapshot", std::to_string(original), "--format",
+                          format, "-o", prefix});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::vector<std::string> args = {"import", "--db", db, "--format", format, "-q"};
+    // CSV states no box: the walls are at x = 0 and 4.39, the floor at y = 0.
+    if (format == "csv") args.insert(args.end(), {"--box", "0:4.39:0:100"});
+    for (const std::string& s : suffixes) args.push_back(prefix + s);
+    r = netan(dir_, args);
+    ASSERT_EQ(r.exit_code, 0) << format << ": " << r.err;
+    imported[format] = count_rows(db, "SELECT max(snapshot_id) FROM snapshots");
+  }
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM runs WHERE tool = 'import'"), 3);
+  ASSERT_EQ(netan(dir_, analyze).exit_code, 0);  // the same analysis: id 1
+
+  store::Database d(db, store::OpenMode::ReadOnly);
+  store::MetricStore metrics(d);
+  const auto want = metrics.read(original, 1);
+  ASSERT_TRUE(want.has_value());
+  ASSERT_GT(want->network.n_edges, 20);
+  ASSERT_GT(want->polygons.size(), 2u);
+  for (const auto& [format, id] : imported) {
+    auto got = metrics.read(id, 1);
+    ASSERT_TRUE(got.has_value()) << format;
+    got->snapshot_id = original;
+    if (format == "lammps") {
+      // dump local holds grain pairs only, so Sigma lacks the wall terms: it must equal the
+      // original's Sigma without them. Tolerance: the importer recomputes each contact point
+      // from the centres (one rounding per coordinate, relative 1e-16 of |r| ~ 0.5 per term).
+      const store::Snapshot s = store::SnapshotStore(d).read(original);
+      const network::Packing no_walls = packing_of(s, false);
+      network::ForceMomentTensor sigma(no_walls, network::Region::whole());
+      sigma.run();
+      const double scale = std::abs(want->network.sigma_trace);
+      EXPECT_NEAR(got->network.sigma_xx, sigma.sigma()(0, 0), 1e-12 * scale);
+      EXPECT_NEAR(got->network.sigma_xy, sigma.sigma()(0, 1), 1e-12 * scale);
+      EXPECT_NEAR(got->network.sigma_yx, sigma.sigma()(1, 0), 1e-12 * scale);
+      EXPECT_NEAR(got->network.sigma_yy, sigma.sigma()(1, 1), 1e-12 * scale);
+      EXPECT_GT(std::abs(got->network.sigma_trace - want->network.sigma_trace), 1e-6 * scale)
+          << "the walls carry load: leaving them out must show";
+      got->network.sigma_xx = want->network.sigma_xx;
+      got->network.sigma_xy = want->network.sigma_xy;
+      got->network.sigma_yx = want->network.sigma_yx;
+      got->network.sigma_yy = want->network.sigma_yy;
+      got->network.sigma_trace = want->network.sigma_trace;
+    }
+    EXPECT_EQ(got->network, want->network) << format;
+    EXPECT_EQ(got->polygons, want->polygons) << format;
+    EXPECT_EQ(got->force_networks, want->force_networks) << format;
+    EXPECT_EQ(got->histogram, want->histogram) << format;
+  }
+  // The imported snapshot has the original's grains and phi (same slab, same walls).
+  const store::Snapshot a = store::SnapshotStore(d).read(original);
+  const store::Snapshot b = store::SnapshotStore(d).read(imported.at("extxyz"));
+  EXPECT_EQ(b.meta.phi, a.meta.phi);
+  EXPECT_EQ(b.meta.gamma, a.meta.gamma);
+  ASSERT_EQ(b.particles.size(), a.particles.size());
+  EXPECT_EQ(b.particles[7].x, a.particles[7].x);
+}
+
+TEST_F(NetanImport, ImportingTheSameContentsAgainAddsNothing) {
+  const std::string db = dir_.file("r.db");
+  const std::string data = std::string(GN_SOURCE_DIR) + "/tests/data/lammps/";
+  const std::vector<std::string> base = {
+      "import", "--db", db, "--format", "lammps", "--pair-columns", "id1,id2,fx,fy,-,fx,fy,-"};
+  auto args = base;
+  args.insert(args.end(), {data + "bed_grains.dump", data + "bed_pairs.dump"});
+  auto r = netan(dir_, args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM snapshots"), 2);  // two timesteps
+  // The same files under other names and in the other order: nothing new.
+  std::filesystem::copy_file(data + "bed_grains.dump", dir_.file("g.dump"));
+  args = base;
+  args.insert(args.end(), {data + "bed_pairs.dump", dir_.file("g.dump")});
+  r = netan(dir_, args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("nothing to do"), std::string::npos) << r.err;
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM snapshots"), 2);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM runs"), 1);
+  EXPECT_EQ(count_rows(db, "SELECT count(*) FROM run_params WHERE name = 'content_sha256'"), 1);
+}
+
+TEST_F(NetanImport, RefusesATriclinicBoxWithExit2AndWritesNothing) {
+  const std::string db = dir_.file("r.db");
+  {
+    std::ofstream g(dir_.file("g.dump"));
+    g << "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS xy xz yz ff ff pp\n"
+         "0 4 0.5\n0 6 0\n-0.5 0.5 0\nITEM: ATOMS id x y radius\n1 1 1 0.5\n";
+  }
+  const auto r = netan(dir_, {"import", "--db", db, "--format", "lammps", dir_.file("g.dump")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("triclinic box"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(db));
+}
+
+/// One timestep of the committed LAMMPS bed, parsed here independently of netan's reader.
+struct LmpFrame {
+  std::map<long, std::array<double, 3>> grains;  // id -> x, y, radius
+  std::vector<std::pair<long, long>> pairs;      // every row of dump local
+};
+
+std::vector<LmpFrame> read_lmp_bed(const std::string& dir) {
+  std::vector<LmpFrame> frames;
+  std::ifstream g(dir + "bed_grains.dump"), p(dir + "bed_pairs.dump");
+  std::string line;
+  // The files are as bed.lmp writes them: 9 header lines, then the rows; the ATOMS columns are
+  // id type x y z radius ..., the ENTRIES columns patom1 patom2 ...
+  while (std::getline(g, line)) {
+    std::string n_line;
+    for (int k = 0; k < 3; ++k) std::getline(g, k == 2 ? n_line : line);
+    const int n = std::stoi(n_line);
+    for (int k = 0; k < 5; ++k) std::getline(g, line);
+    LmpFrame f;
+    for (int k = 0; k < n; ++k) {
+      std::getline(g, line);
+      std::istringstream row(line);
+      long id = 0, type = 0;
+      double x = 0, y = 0, z = 0, r = 0;
+      row >> id >> type >> x >> y >> z >> r;
+      f.grains[id] = {x, y, r};
+    }
+    for (int k = 0; k < 4; ++k) std::getline(p, k == 3 ? n_line : line);
+    const int m = std::stoi(n_line);
+    for (int k = 0; k < 5; ++k) std::getline(p, line);
+    for (int k = 0; k < m; ++k) {
+      std::getline(p, line);
+      std::istringstream row(line);
+      long a = 0, b = 0;
+      row >> a >> b;
+      f.pairs.emplace_back(a, b);
+    }
+    frames.push_back(f);
+  }
+  return frames;
+}
+
+TEST_F(NetanImport, LammpsBedHasTheContactsCountedFromItsDumps) {
+  const std::string data = std::string(GN_SOURCE_DIR) + "/tests/data/lammps/";
+  const std::string db = dir_.file("r.db");
+  auto r = netan(
+      dir_, {"import", "--db", db, "--format", "lammps", "--pair-columns",
+             "id1,id2,fx,fy,-,fx,fy,-", data + "bed_grains.dump", data + "bed_pairs.dump", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = netan(dir_, {"analyze", "--db", db, "--force-region", "whole", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<LmpFrame> frames = read_lmp_bed(data);
+  ASSERT_EQ(frames.size(), 2u);
+  store::Database d(db, store::OpenMode::ReadOnly);
+  store::MetricStore metrics(d);
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    // Contacts counted here: pairs of dump local whose disks overlap, as grain indices by id.
+    network::Packing p;
+    std::map<long, int> index;
+    for (const auto& [id, g] : frames[f].grains) {
+      index[id] = p.size();
+      p.x.push_back(g[0]);
+      p.y.push_back(g[1]);
+      p.r.push_back(g[2]);
+    }
+    for (const auto& [a, b] : frames[f].pairs) {
+      const auto& ga = frames[f].grains.at(a);
+      const auto& gb = frames[f].grains.at(b);
+      if (std::hypot(ga[0] - gb[0], ga[1] - gb[1]) < ga[2] + gb[2])
+        p.contacts.push_back({index[a], index[b], 1.0, 0.0, std::nullopt});
+    }
+    ASSERT_EQ(p.size(), 42);  // 45 made, 3 deleted (ids 4, 11, 23)
+    ASSERT_GT(p.contacts.size(), 40u);
+    network::AnalysisConfig config;
+    config.fstars = {};
+    network::SnapshotAnalysis want(p, config);
+    want.run();
+    const auto got = metrics.read(static_cast<std::int64_t>(f) + 1, 1);
+    ASSERT_TRUE(got.has_value());
+    const auto& w = want.report().contact;
+    EXPECT_EQ(got->network.n_nodes, 42);
+    EXPECT_EQ(got->network.n_edges, static_cast<std::int64_t>(p.contacts.size()));
+    EXPECT_EQ(got->network.mean_degree, 2.0 * static_cast<double>(p.contacts.size()) / 42.0);
+    EXPECT_EQ(got->network.n_components, w.n_components);
+    EXPECT_EQ(got->network.giant_size, w.giant_size);
+    std::map<std::int64_t, std::int64_t> sides;
+    for (const auto& row : got->polygons)
+      if (row.fstar == store::kContactNetworkFstar) sides[row.sides] = row.count;
+    std::map<std::int64_t, std::int64_t> want_sides;
+    for (const auto& [n, stat] : want.report().polygons.by_size)
+      if (stat.count > 0) want_sides[n] = stat.count;
+    EXPECT_EQ(sides, want_sides) << "frame " << f;
+    EXPECT_GT(want_sides.size(), 1u);
+  }
+}
+
+}  // namespace
+}  // namespace gn
