@@ -78,8 +78,9 @@ TempDir* NetanImport::shared_ = nullptr;
 
 TEST_F(NetanImport, ExportThenImportThenAnalyzeGivesTheSameMetricRowsInEveryFormat) {
   const std::string db = copy_of_bed();
-  // The whole bed as force region: Sigma then includes the wall contacts.
-  const std::vector<std::string> analyze = {"analyze", "--db", db, "--force-region", "whole", "-q"};
+  // Force region: a slab through the middle of the bed, so that Sigma has wall contacts and
+  // pairs that cross the slab's edges (whose terms depend on the contact point).
+  const std::vector<std::string> analyze = {"analyze", "--db", db, "--force-region", "1.5:4", "-q"};
   ASSERT_EQ(netan(dir_, analyze).exit_code, 0);
   const std::int64_t original = 5;  // seq 4, after the last tap
   const std::map<std::string, std::vector<std::string>> inputs = {
@@ -119,7 +120,7 @@ TEST_F(NetanImport, ExportThenImportThenAnalyzeGivesTheSameMetricRowsInEveryForm
       // from the centres (one rounding per coordinate, relative 1e-16 of |r| ~ 0.5 per term).
       const store::Snapshot s = store::SnapshotStore(d).read(original);
       const network::Packing no_walls = packing_of(s, false);
-      network::ForceMomentTensor sigma(no_walls, network::Region::whole());
+      network::ForceMomentTensor sigma(no_walls, network::Region::slab(1.5, 4));
       sigma.run();
       const double scale = std::abs(want->network.sigma_trace);
       EXPECT_NEAR(got->network.sigma_xx, sigma.sigma()(0, 0), 1e-12 * scale);
