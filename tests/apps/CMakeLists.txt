@@ -12,5 +12,5 @@ target_compile_definitions(compress_cli_test PRIVATE GN_COMPRESS="$<TARGET_FILE:
 add_dependencies(compress_cli_test compress netan)
 gn_add_test(netan_import_test SOURCES netan_import_test.cpp LIBS gn::store gn::network)
 target_compile_definitions(netan_import_test PRIVATE GN_TAPSIM="$<TARGET_FILE:tapsim>"
-  GN_NETAN="$<TARGET_FILE:netan>")
-add_dependencies(netan_import_test tapsim netan)
+  GN_COMPRESS="$<TARGET_FILE:compress>" GN_NETAN="$<TARGET_FILE:netan>")
+add_dependencies(netan_import_test tapsim compress netan)

@@ -76,6 +76,59 @@ class NetanImport : public ::testing::Test {
 };
 TempDir* NetanImport::shared_ = nullptr;
 
+/// Exports snapshot `original` of `db` in every format and imports each file set back; returns
+/// the imported snapshot id by format. `csv_box` is the --box of the CSV import (CSV has none).
+std::map<std::string, std::int64_t> export_and_import(const TempDir& dir, const std::string& db,
+                                                      std::int64_t original,
+                                                      const std::vector<std::string>& csv_box) {
+  const std::map<std::string, std::vector<std::string>> inputs = {
+      {"csv", {"_disks.csv", "_contacts.csv"}},
+      {"extxyz", {".extxyz", "_contacts.csv"}},
+      {"lammps", {"_grains.dump", "_contacts.dump"}}};
+  std::map<std::string, std::int64_t> imported;
+  for (const auto& [format, suffixes] : inputs) {
+    const std::string prefix = dir.file("s_" + format);
+    auto r = netan(dir, {"export", "--db", db, "--snapshot", std::to_string(original), "--format",
+                         format, "-o", prefix});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::vector<std::string> args = {"import", "--db", db, "--format", format, "-q"};
+    if (format == "csv") args.insert(args.end(), csv_box.begin(), csv_box.end());
+    for (const std::string& s : suffixes) args.push_back(prefix + s);
+    r = netan(dir, args);
+    EXPECT_EQ(r.exit_code, 0) << format << ": " << r.err;
+    imported[format] = count_rows(db, "SELECT max(snapshot_id) FROM snapshots");
+  }
+  return imported;
+}
+
+/// Expects the metric rows of analysis 1 of `got` to equal those of `want`, Sigma within `tol`
+/// (absolute) of `sigma` instead when `sigma` is given.
+void expect_same_rows(store::MetricStore& metrics, std::int64_t want_id, std::int64_t got_id,
+                      const std::string& what, const std::optional<Mat2>& sigma = std::nullopt,
+                      double tol = 0.0) {
+  const auto want = metrics.read(want_id, 1);
+  auto got = metrics.read(got_id, 1);
+  ASSERT_TRUE(want.has_value() && got.has_value()) << what;
+  ASSERT_GT(want->network.n_edges, 20);
+  ASSERT_GT(want->polygons.size(), 2u);
+  got->snapshot_id = want_id;
+  if (sigma) {
+    EXPECT_NEAR(got->network.sigma_xx, (*sigma)(0, 0), tol) << what;
+    EXPECT_NEAR(got->network.sigma_xy, (*sigma)(0, 1), tol) << what;
+    EXPECT_NEAR(got->network.sigma_yx, (*sigma)(1, 0), tol) << what;
+    EXPECT_NEAR(got->network.sigma_yy, (*sigma)(1, 1), tol) << what;
+    got->network.sigma_xx = want->network.sigma_xx;
+    got->network.sigma_xy = want->network.sigma_xy;
+    got->network.sigma_yx = want->network.sigma_yx;
+    got->network.sigma_yy = want->network.sigma_yy;
+    got->network.sigma_trace = want->network.sigma_trace;
+  }
+  EXPECT_EQ(got->network, want->network) << what;
+  EXPECT_EQ(got->polygons, want->polygons) << what;
+  EXPECT_EQ(got->force_networks, want->force_networks) << what;
+  EXPECT_EQ(got->histogram, want->histogram) << what;
+}
+
 TEST_F(NetanImport, ExportThenImportThenAnalyzeGivesTheSameMetricRowsInEveryFormat) {
   const std::string db = copy_of_bed();
   // Force region: a slab through the middle of the bed, so that Sigma has wall contacts and
@@ -83,70 +136,71 @@ TEST_F(NetanImport, ExportThenImportThenAnalyzeGivesTheSameMetricRowsInEveryForm
   const std::vector<std::string> analyze = {"analyze", "--db", db, "--force-region", "1.5:4", "-q"};
   ASSERT_EQ(netan(dir_, analyze).exit_code, 0);
   const std::int64_t original = 5;  // seq 4, after the last tap
-  const std::map<std::string, std::vector<std::string>> inputs = {
-      {"csv", {"_disks.csv", "_contacts.csv"}},
-      {"extxyz", {".extxyz", "_contacts.csv"}},
-      {"lammps", {"_grains.dump", "_contacts.dump"}}};
-  std::map<std::string, std::int64_t> imported;
-  for (const auto& [format, suffixes] : inputs) {
-    const std::string prefix = dir_.file("s_" + format);
-    auto r = netan(dir_, {"export", "--db", db, "--snapshot", std::to_string(original), "--format",
-                          format, "-o", prefix});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    std::vector<std::string> args = {"import", "--db", db, "--format", format, "-q"};
-    // CSV states no box: the walls are at x = 0 and 4.39, the floor at y = 0.
-    if (format == "csv") args.insert(args.end(), {"--box", "0:4.39:0:100"});
-    for (const std::string& s : suffixes) args.push_back(prefix + s);
-    r = netan(dir_, args);
-    ASSERT_EQ(r.exit_code, 0) << format << ": " << r.err;
-    imported[format] = count_rows(db, "SELECT max(snapshot_id) FROM snapshots");
-  }
+  // CSV states no box: the walls are at x = 0 and 4.39, the floor at y = 0.
+  const auto imported = export_and_import(dir_, db, original, {"--box", "0:4.39:0:100"});
   EXPECT_EQ(count_rows(db, "SELECT count(*) FROM runs WHERE tool = 'import'"), 3);
   ASSERT_EQ(netan(dir_, analyze).exit_code, 0);  // the same analysis: id 1
 
   store::Database d(db, store::OpenMode::ReadOnly);
   store::MetricStore metrics(d);
-  const auto want = metrics.read(original, 1);
-  ASSERT_TRUE(want.has_value());
-  ASSERT_GT(want->network.n_edges, 20);
-  ASSERT_GT(want->polygons.size(), 2u);
-  for (const auto& [format, id] : imported) {
-    auto got = metrics.read(id, 1);
-    ASSERT_TRUE(got.has_value()) << format;
-    got->snapshot_id = original;
-    if (format == "lammps") {
-      // dump local holds grain pairs only, so Sigma lacks the wall terms: it must equal the
-      // original's Sigma without them. Tolerance: the importer recomputes each contact point
-      // from the centres (one rounding per coordinate, relative 1e-16 of |r| ~ 0.5 per term).
-      const store::Snapshot s = store::SnapshotStore(d).read(original);
-      const network::Packing no_walls = packing_of(s, false);
-      network::ForceMomentTensor sigma(no_walls, network::Region::slab(1.5, 4));
-      sigma.run();
-      const double scale = std::abs(want->network.sigma_trace);
-      EXPECT_NEAR(got->network.sigma_xx, sigma.sigma()(0, 0), 1e-12 * scale);
-      EXPECT_NEAR(got->network.sigma_xy, sigma.sigma()(0, 1), 1e-12 * scale);
-      EXPECT_NEAR(got->network.sigma_yx, sigma.sigma()(1, 0), 1e-12 * scale);
-      EXPECT_NEAR(got->network.sigma_yy, sigma.sigma()(1, 1), 1e-12 * scale);
-      EXPECT_GT(std::abs(got->network.sigma_trace - want->network.sigma_trace), 1e-6 * scale)
-          << "the walls carry load: leaving them out must show";
-      got->network.sigma_xx = want->network.sigma_xx;
-      got->network.sigma_xy = want->network.sigma_xy;
-      got->network.sigma_yx = want->network.sigma_yx;
-      got->network.sigma_yy = want->network.sigma_yy;
-      got->network.sigma_trace = want->network.sigma_trace;
-    }
-    EXPECT_EQ(got->network, want->network) << format;
-    EXPECT_EQ(got->polygons, want->polygons) << format;
-    EXPECT_EQ(got->force_networks, want->force_networks) << format;
-    EXPECT_EQ(got->histogram, want->histogram) << format;
-  }
+  expect_same_rows(metrics, original, imported.at("csv"), "csv");
+  expect_same_rows(metrics, original, imported.at("extxyz"), "extxyz");
+  // dump local holds grain pairs only, so Sigma lacks the wall terms: it must equal the
+  // original's Sigma without them. Tolerance: the importer recomputes each contact point from
+  // the centres (one rounding per coordinate, relative 1e-16 of |r| ~ 0.5 in each term).
+  const store::Snapshot s = store::SnapshotStore(d).read(original);
+  const network::Packing no_walls = packing_of(s, false);
+  network::ForceMomentTensor sigma(no_walls, network::Region::slab(1.5, 4));
+  sigma.run();
+  const double scale = std::abs(metrics.read(original, 1)->network.sigma_trace);
+  EXPECT_GT(std::abs(sigma.trace() - metrics.read(original, 1)->network.sigma_trace), 1e-6 * scale)
+      << "the walls carry load: leaving them out must show";
+  expect_same_rows(metrics, original, imported.at("lammps"), "lammps", sigma.sigma(),
+                   1e-12 * scale);
   // The imported snapshot has the original's grains and phi (same slab, same walls).
-  const store::Snapshot a = store::SnapshotStore(d).read(original);
   const store::Snapshot b = store::SnapshotStore(d).read(imported.at("extxyz"));
-  EXPECT_EQ(b.meta.phi, a.meta.phi);
-  EXPECT_EQ(b.meta.gamma, a.meta.gamma);
-  ASSERT_EQ(b.particles.size(), a.particles.size());
-  EXPECT_EQ(b.particles[7].x, a.particles[7].x);
+  EXPECT_EQ(b.meta.phi, s.meta.phi);
+  EXPECT_EQ(b.meta.gamma, s.meta.gamma);
+  ASSERT_EQ(b.particles.size(), s.particles.size());
+  EXPECT_EQ(b.particles[7].x, s.particles[7].x);
+}
+
+TEST_F(NetanImport, PeriodicPackingsComeBackPeriodic) {
+  const std::string db = dir_.file("c.db");
+  auto r = run_process({GN_COMPRESS, "--db", db, "--n", "64", "--rate", "1e-2", "--probe-from",
+                        "0.76", "--probe-step", "0.02", "--phi-j-tol", "0.004", "--phi", "0.85",
+                        "-q"},
+                       dir_.file("compress"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(netan(dir_, {"analyze", "--db", db, "-q"}).exit_code, 0);
+  store::Snapshot s;
+  {
+    store::Database d(db, store::OpenMode::ReadOnly);
+    s = store::SnapshotStore(d).read(1);
+  }
+  ASSERT_TRUE(s.meta.box_height.has_value());
+  const std::string side = fmt::format("{}", s.meta.box_width);
+  const auto imported =
+      export_and_import(dir_, db, 1, {"--box", fmt::format("0:{}:0:{}", side, side), "--periodic"});
+  ASSERT_EQ(netan(dir_, {"analyze", "--db", db, "-q"}).exit_code, 0);
+  store::Database d(db, store::OpenMode::ReadOnly);
+  store::MetricStore metrics(d);
+  const double scale = std::abs(metrics.read(1, 1)->network.sigma_trace);
+  for (const auto& [format, id] : imported) {
+    const store::Snapshot b = store::SnapshotStore(d).read(id);
+    EXPECT_EQ(b.meta.box_height, s.meta.box_height) << format;
+    EXPECT_EQ(b.meta.phi, s.meta.phi) << format;
+    // Sigma within rounding for LAMMPS (recomputed contact points, as above; compress packings
+    // have no wall contacts); exact otherwise.
+    if (format == "lammps") {
+      const store::NetworkMetricsRow w = metrics.read(1, 1)->network;
+      Mat2 sigma;
+      sigma << w.sigma_xx, w.sigma_xy, w.sigma_yx, w.sigma_yy;
+      expect_same_rows(metrics, 1, id, format, sigma, 1e-12 * scale);
+    } else {
+      expect_same_rows(metrics, 1, id, format);
+    }
+  }
 }
 
 TEST_F(NetanImport, ImportingTheSameContentsAgainAddsNothing) {
