@@ -167,10 +167,10 @@ TEST_F(NetanImport, ExportThenImportThenAnalyzeGivesTheSameMetricRowsInEveryForm
 
 TEST_F(NetanImport, PeriodicPackingsComeBackPeriodic) {
   const std::string db = dir_.file("c.db");
-  auto r = run_process({GN_COMPRESS, "--db", db, "--n", "64", "--rate", "1e-2", "--probe-from",
-                        "0.76", "--probe-step", "0.02", "--phi-j-tol", "0.004", "--phi", "0.85",
-                        "-q"},
-                       dir_.file("compress"));
+  auto r =
+      run_process({GN_COMPRESS, "--db", db, "--n", "64", "--rate", "1e-2", "--probe-from", "0.76",
+                   "--probe-step", "0.02", "--phi-j-tol", "0.004", "--phi", "0.85", "-q"},
+                  dir_.file("compress"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_EQ(netan(dir_, {"analyze", "--db", db, "-q"}).exit_code, 0);
   store::Snapshot s;
