@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 #include "gn/network/force_moment.hpp"
@@ -331,6 +332,38 @@ TEST_F(NetanImport, LammpsBedHasTheContactsCountedFromItsDumps) {
       if (stat.count > 0) want_sides[n] = stat.count;
     EXPECT_EQ(sides, want_sides) << "frame " << f;
     EXPECT_GT(want_sides.size(), 1u);
+
+    // The sign convention of dump local: for every grain away from the walls, the stored pair
+    // forces on it (F_n n + F_t t, n from the other grain to it) plus gravity give the total
+    // force LAMMPS dumped for it. LAMMPS gives a grain of radius r the mass (4/3) pi r^3 (set
+    // density 1, a sphere's mass even in 2D). Tolerance: forces are O(1) and printed with 17
+    // digits; a grain sums a few terms, so rounding stays below 1e-13. That holds for timestep
+    // 60000, dumped at the setup of a run, where both dumps see the same velocities. At 62000,
+    // the end of a step, pair/local re-evaluates the damped force with the end-of-step
+    // velocities, the per-atom force was made with the half-step ones: they differ by
+    // gamma_n |a| dt / 2 <= 40 * 1e-4 * 2.5e-4 = 1e-6 (|a| <= 1e-4 in the settled bed).
+    const double tol = f == 0 ? 1e-13 : 1e-6;
+    const store::Snapshot snap = store::SnapshotStore(d).read(static_cast<std::int64_t>(f) + 1);
+    std::vector<Vec2> total(snap.particles.size(), Vec2::Zero());
+    for (const store::ContactRow& c : snap.contacts) {
+      ASSERT_GE(c.j, 0);  // dump local has grain pairs only
+      const auto& a = snap.particles[static_cast<std::size_t>(c.i)];
+      const auto& b = snap.particles[static_cast<std::size_t>(c.j)];
+      const Vec2 n = Vec2(a.x - b.x, a.y - b.y).normalized();
+      const Vec2 on_i = c.fn * n + c.ft * Vec2(-n.y(), n.x());
+      total[static_cast<std::size_t>(c.i)] += on_i;
+      total[static_cast<std::size_t>(c.j)] -= on_i;
+    }
+    int checked = 0;
+    for (std::size_t k = 0; k < snap.particles.size(); ++k) {
+      const auto& g = snap.particles[k];
+      if (g.x - g.r < 1e-3 || g.x + g.r > 6.5 - 1e-3 || g.y - g.r < 1e-3) continue;
+      const double weight = 4.0 / 3.0 * std::numbers::pi * g.r * g.r * g.r;
+      EXPECT_NEAR(total[k].x(), g.fx, tol) << "grain " << k;
+      EXPECT_NEAR(total[k].y() - weight, g.fy, tol) << "grain " << k;
+      ++checked;
+    }
+    EXPECT_GT(checked, 20);
   }
 }
 
