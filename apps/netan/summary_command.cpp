@@ -142,9 +142,10 @@ void print_table(const store::AnalysisRecord& analysis, const std::string& trans
              analysis.analysis_id, analysis.params, transient);
   for (const auto& [key, s] : states) {
     // A compress state is one snapshot, named by its phi; a tapsim state by its Gamma.
-    const std::string state =
-        key.state_seq < 0 ? fmt::format("Gamma = {}", key.gamma)
-                          : fmt::format("phi = {:.6g}  seq {}", s.values[0].front(), key.state_seq);
+    const std::string state = key.state_seq < 0
+                                  ? fmt::format("Gamma = {}", key.gamma)
+                                  : fmt::format("phi = {:.6g}  seq {}", s.values[0].front(),
+                                                key.state_seq);
     fmt::print("\nrun {} ({})  {}  n = {} (seq {}..{})\n", key.run_id, s.tool, state,
                s.values[0].size(), s.first_seq, s.last_seq);
     for (std::size_t q = 0; q < kQuantities.size(); ++q) {
