@@ -173,7 +173,8 @@ int import_command(int argc, char** argv) {
   const store::Params params = import_params(c, files);
   std::vector<store::Snapshot> snapshots;
   for (std::size_t k = 0; k < frames.size(); ++k)
-    snapshots.push_back(snapshot_from_frame(frames[k], 0, static_cast<std::int64_t>(k)));
+    // seq counts from 1, as compress numbers its requested states (seq 0 means a deposit).
+    snapshots.push_back(snapshot_from_frame(frames[k], 0, static_cast<std::int64_t>(k) + 1));
 
   store::Database db(c.db, store::OpenMode::ReadWrite);
   store::RunStore runs(db);
@@ -187,7 +188,7 @@ int import_command(int argc, char** argv) {
       return 0;
     }
     runs.claim(run_id);
-    if (const auto last = store.last(run_id)) start = static_cast<std::size_t>(last->meta.seq) + 1;
+    if (const auto last = store.last(run_id)) start = static_cast<std::size_t>(last->meta.seq);
   } else {
     run_id = runs.create(kTool, 0, std::string(code_version()), params);
   }

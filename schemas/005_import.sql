@@ -1,10 +1,9 @@
--- granular-networks results database, schema version 4: packings imported from other
--- simulators (netan import). Applied by gn::store on top of version 3 inside one transaction
--- (3 -> 4), with foreign keys off so that rebuilding `runs` leaves its children alone.
+-- granular-networks results database, schema version 5: packings imported from other
+-- simulators (netan import). Applied by gn::store on top of version 4 inside one transaction
+-- (4 -> 5), with foreign keys off so that rebuilding `runs` leaves its children alone.
 --
 -- An import run (tool = 'import') holds the packings of one set of source files, one snapshot
--- per packing or per timestep of a multi-frame file (seq = frame index, in the order of the
--- files). Its run_params name the format, the files, the SHA-256 of their contents and the
+-- per packing or per timestep of a multi-frame file (seq = 1, 2, ... in frame order). Its run_params name the format, the files, the SHA-256 of their contents and the
 -- reading options; importing the same contents with the same options again adds nothing.
 -- Coordinates are shifted so that the box starts at x = 0, y = 0 (the floor of a walled box at
 -- y = 0, as for tapsim); lengths and forces keep the units of the source files. Particle k of
