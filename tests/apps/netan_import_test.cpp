@@ -22,10 +22,10 @@
 namespace gn {
 namespace {
 
-using gn::testing::TempDir;
-using testing::run_process;
+using gn::test::TempDir;
+using test::run_process;
 
-testing::ProcessResult netan(const TempDir& dir, std::vector<std::string> args) {
+test::ProcessResult netan(const TempDir& dir, std::vector<std::string> args) {
   args.insert(args.begin(), GN_NETAN);
   return run_process(args, dir.file("netan"));
 }
