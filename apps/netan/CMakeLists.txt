@@ -6,6 +6,7 @@ gn_add_executable(netan
     command_options.cpp
     export_command.cpp
     file_command.cpp
+    merge_command.cpp
     render_command.cpp
     stored_packing.cpp
     summary_command.cpp

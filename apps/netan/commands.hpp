@@ -25,6 +25,8 @@ int summary_command(int argc, char** argv);
 int export_command(int argc, char** argv);
 /// `netan render`: one stored snapshot as an SVG picture of its networks (render_command.cpp).
 int render_command(int argc, char** argv);
+/// `netan merge`: merge shard databases into one results database (merge_command.cpp).
+int merge_command(int argc, char** argv);
 
 /// Every subcommand, in the order `netan --help` lists them. To add one, declare its function
 /// above and append it here.
@@ -38,6 +40,7 @@ inline constexpr Command kCommands[] = {
     {"render", "draw one stored snapshot (grains, contact and force networks, polygons) as SVG",
      render_command},
     {"file", "analyse one packing from CSV files (disks, contacts) and print JSON", file_command},
+    {"merge", "merge shard databases (cluster tasks) into one results database", merge_command},
 };
 
 }  // namespace gn::netan

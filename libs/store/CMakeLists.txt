@@ -15,6 +15,7 @@ gn_add_library(store
     src/metric_store.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/schema_sql.cpp
     src/run_store.cpp
+    src/shard_merge.cpp
     src/snapshot_store.cpp
   PUBLIC_DEPS gn::core SQLite::SQLite3)
 target_include_directories(gn_store PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

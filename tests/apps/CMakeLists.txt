@@ -10,3 +10,6 @@ gn_add_test(compress_cli_test SOURCES compress_cli_test.cpp LIBS gn::store fmt::
 target_compile_definitions(compress_cli_test PRIVATE GN_COMPRESS="$<TARGET_FILE:compress>"
   GN_NETAN="$<TARGET_FILE:netan>")
 add_dependencies(compress_cli_test compress netan)
+gn_add_test(netan_merge_cli_test SOURCES netan_merge_cli_test.cpp LIBS gn::store fmt::fmt)
+target_compile_definitions(netan_merge_cli_test PRIVATE GN_NETAN="$<TARGET_FILE:netan>")
+add_dependencies(netan_merge_cli_test netan)

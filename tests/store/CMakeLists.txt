@@ -1,3 +1,3 @@
 gn_add_test(store_test SOURCES database_test.cpp snapshot_store_test.cpp metric_store_test.cpp
-  jamming_store_test.cpp
+  jamming_store_test.cpp shard_merge_test.cpp
   LIBS gn::store)

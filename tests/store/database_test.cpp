@@ -36,6 +36,24 @@ TEST(Database, NewFileGetsSchemaVersionApplicationIdAndWal) {
   }
 }
 
+TEST(Database, TheJournalIsChosenAtCreationAndKeptAfterwards) {
+  TempDir dir;
+  auto journal = [](Database& db) {
+    Statement mode(db, "PRAGMA journal_mode");
+    EXPECT_TRUE(mode.step());
+    return mode.column_text(0);
+  };
+  {
+    Database db(dir.file("shard.db"), OpenMode::ReadWrite, Journal::Rollback);
+    EXPECT_EQ(journal(db), "delete");
+  }
+  Database rollback(dir.file("shard.db"), OpenMode::ReadWrite);  // default Wal: not applied
+  EXPECT_EQ(journal(rollback), "delete");
+  { Database db(dir.file("local.db"), OpenMode::ReadWrite); }
+  Database wal(dir.file("local.db"), OpenMode::ReadWrite, Journal::Rollback);
+  EXPECT_EQ(journal(wal), "wal");
+}
+
 TEST(Database, ReopeningKeepsDataAndDoesNotReapplyTheSchema) {
   TempDir dir;
   {

@@ -15,7 +15,7 @@ constexpr int kBusyTimeoutMs = 120000;
 
 }  // namespace
 
-Database::Database(const std::string& path, OpenMode mode) : path_(path) {
+Database::Database(const std::string& path, OpenMode mode, Journal journal) : path_(path) {
   if (mode == OpenMode::ReadOnly && !std::filesystem::exists(path))
     usage_error("database '{}' does not exist", path);
   if (std::filesystem::is_directory(path)) usage_error("database '{}' is a directory", path);
@@ -31,7 +31,7 @@ Database::Database(const std::string& path, OpenMode mode) : path_(path) {
   sqlite3_extended_result_codes(db_, 1);
   sqlite3_busy_timeout(db_, kBusyTimeoutMs);
   try {
-    open_checked(mode);
+    open_checked(mode, journal);
   } catch (...) {
     sqlite3_close(db_);
     db_ = nullptr;
@@ -69,7 +69,7 @@ std::int64_t Database::last_insert_rowid() const { return sqlite3_last_insert_ro
 
 std::int64_t Database::changes() const { return sqlite3_changes64(db_); }
 
-void Database::open_checked(OpenMode mode) {
+void Database::open_checked(OpenMode mode, Journal journal) {
   // Read-only probes first: nothing below may write to a file that turns out not to be ours.
   std::int64_t app_id = 0, version = 0, objects = 0;
   {
@@ -111,7 +111,10 @@ void Database::open_checked(OpenMode mode) {
     exec("PRAGMA foreign_keys = ON");
     return;
   }
-  exec("PRAGMA journal_mode = WAL");
+  // The journal is the file's: set on creation, kept afterwards (a rollback-journal shard on a
+  // cluster's shared folder stays one when a tool resumes it).
+  if (!ours)
+    exec(journal == Journal::Wal ? "PRAGMA journal_mode = WAL" : "PRAGMA journal_mode = DELETE");
   exec("PRAGMA synchronous = FULL");
   exec("PRAGMA foreign_keys = ON");
   if (ours && version == latest) return;
@@ -162,6 +165,13 @@ Statement& Statement::bind(int index, std::nullopt_t) {
 Statement& Statement::bind(int index, const std::optional<double>& value) {
   return value ? bind(index, *value) : bind(index, std::nullopt);
 }
+
+Statement& Statement::bind_column(int index, const Statement& from, int column) {
+  db_.check(sqlite3_bind_value(stmt_, index, sqlite3_column_value(from.stmt_, column)), "bind");
+  return *this;
+}
+
+int Statement::column_count() const { return sqlite3_column_count(stmt_); }
 
 bool Statement::step() {
   const int rc = sqlite3_step(stmt_);

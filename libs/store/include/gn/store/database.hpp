@@ -19,13 +19,21 @@ enum class OpenMode {
   ReadOnly,   ///< the file must exist and hold our schema
 };
 
+/// The journal a new database is created with. An existing database keeps the one it has: the
+/// journal is a property of the file, chosen once by whoever creates it.
+enum class Journal {
+  Wal,       ///< write-ahead log: concurrent readers and writers on one machine's local disk
+  Rollback,  ///< rollback journal: a file on a network file system (NFS, Lustre) with one
+             ///< writer, where WAL's shared-memory index does not work across hosts
+};
+
 /// An open results database. Opening checks, before writing anything, that the file is an
 /// SQLite database of ours and not of a newer schema (else UsageError, file unchanged);
-/// then sets WAL mode, foreign keys and a busy timeout so that concurrent writers on one
-/// machine wait for each other instead of failing.
+/// then sets foreign keys and a busy timeout so that concurrent writers on one machine wait for
+/// each other instead of failing. A database it creates gets `journal` (WAL by default).
 class Database {
  public:
-  Database(const std::string& path, OpenMode mode);
+  Database(const std::string& path, OpenMode mode, Journal journal = Journal::Wal);
   ~Database();
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;
@@ -43,7 +51,7 @@ class Database {
   void check(int rc, std::string_view what) const;
 
  private:
-  void open_checked(OpenMode mode);
+  void open_checked(OpenMode mode, Journal journal);
   sqlite3* db_ = nullptr;
   std::string path_;
 };
@@ -62,6 +70,9 @@ class Statement {
   Statement& bind(int index, std::string_view value);
   Statement& bind(int index, std::nullopt_t);
   Statement& bind(int index, const std::optional<double>& value);
+  /// Binds column `column` of the current row of `from` (any type, NULL included), e.g. to
+  /// copy rows between two databases.
+  Statement& bind_column(int index, const Statement& from, int column);
 
   /// Steps once: true if a row is available, false when done.
   bool step();
@@ -74,6 +85,7 @@ class Statement {
   [[nodiscard]] std::string column_text(int index) const;
   [[nodiscard]] bool column_is_null(int index) const;
   [[nodiscard]] std::optional<double> column_optional_double(int index) const;
+  [[nodiscard]] int column_count() const;
 
  private:
   Database& db_;
