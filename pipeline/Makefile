@@ -53,4 +53,5 @@ quick paper: tools
 
 ifneq ($(PRESET),)
 include $(CURDIR)/preset.mk
+include $(CURDIR)/slurm.mk
 endif
