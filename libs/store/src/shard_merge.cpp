@@ -38,6 +38,7 @@ constexpr Table kTables[] = {
     {"runs", Role::Run},
     {"run_params", Role::RunChild},
     {"jamming_probes", Role::RunChild},
+    {"transients", Role::RunChild},
     {"snapshots", Role::Snapshot},
     {"particles", Role::SnapshotChild},
     {"contacts", Role::SnapshotChild},
