@@ -8,6 +8,7 @@ gn_add_executable(netan
     file_command.cpp
     import_command.cpp
     imported_snapshot.cpp
+    merge_command.cpp
     render_command.cpp
     stored_packing.cpp
     summary_command.cpp

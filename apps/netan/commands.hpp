@@ -30,6 +30,8 @@ int render_command(int argc, char** argv);
 /// `netan import`: packings from other simulators' files into a results database
 /// (import_command.cpp).
 int import_command(int argc, char** argv);
+/// `netan merge`: merge shard databases into one results database (merge_command.cpp).
+int merge_command(int argc, char** argv);
 
 /// Every subcommand, in the order `netan --help` lists them. To add one, declare its function
 /// above and append it here.
@@ -46,6 +48,7 @@ inline constexpr Command kCommands[] = {
     {"file", "analyse one packing from CSV files (disks, contacts) and print JSON", file_command},
     {"import", "store packings from LAMMPS dumps, extended XYZ or CSV files as snapshots",
      import_command},
+    {"merge", "merge shard databases (cluster tasks) into one results database", merge_command},
 };
 
 }  // namespace gn::netan

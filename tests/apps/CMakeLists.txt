@@ -17,3 +17,6 @@ gn_add_test(netan_import_test SOURCES netan_import_test.cpp LIBS gn::store gn::n
 target_compile_definitions(netan_import_test PRIVATE GN_TAPSIM="$<TARGET_FILE:tapsim>"
   GN_COMPRESS="$<TARGET_FILE:compress>" GN_NETAN="$<TARGET_FILE:netan>")
 add_dependencies(netan_import_test tapsim compress netan)
+gn_add_test(netan_merge_cli_test SOURCES netan_merge_cli_test.cpp LIBS gn::store fmt::fmt)
+target_compile_definitions(netan_merge_cli_test PRIVATE GN_NETAN="$<TARGET_FILE:netan>")
+add_dependencies(netan_merge_cli_test netan)
