@@ -4,14 +4,16 @@
 #                     real cache: a finished run with the same parameters is not redone, an
 #                     unfinished one resumes, so interrupting and re-running make continues)
 #   analysis.stamp    netan analyze over the database (a no-op for analysed snapshots)
-#   transient.stamp   netan transient: the first DISCARD taps of each measurement run
-#   data/*.csv        netan summary and the SQL of sql/ over the sweep's runs (data/runs.csv),
-#                     all reading the state views of schemas/004_states.sql
+#   labels.stamp      netan label: the sweep (SWEEP) and role of every run, and the transient
+#                     (the first DISCARD taps) of each measurement run
+#   data/*.csv        netan summary and the SQL of sql/ over the sweep's runs (by their labels),
+#                     all reading the state views of schemas/004_states.sql and 007_roles.sql
 #   figures/*.svg|png gnuplot scripts of plots/, Fig. 2 from netan render
 #   report.html       report.py
 #
 # Every target depends on exactly what it is made from; data/sweep.key holds the parameters that
-# are not in a file name (DISCARD, FIG2_GAMMA, the run list), rewritten only when they change.
+# are not in a file name (SWEEP, DISCARD, FIG2_GAMMA, the run list), rewritten only when they
+# change.
 include $(CURDIR)/presets.mk
 ifeq ($(filter $(PRESET),quick paper tiny),)
 $(error PRESET = '$(PRESET)': not a preset of presets.mk (quick, paper, tiny))
@@ -32,6 +34,8 @@ COMPRESS_PHIS := $($(PRESET)_COMPRESS_PHIS)
 COMPRESS_MODE := $($(PRESET)_COMPRESS_MODE)
 COMPRESS_OPTS := $($(PRESET)_COMPRESS_OPTS)
 FIG2_GAMMA    := $($(PRESET)_FIG2_GAMMA)
+# The sweep's name in the database (sweep_runs.sweep; netan summary --sweep, the SQL, the report).
+SWEEP         := $(PRESET)
 PROGRESS_EVERY ?= 30
 
 OUT  := $(RESULTS)/$(PRESET)
@@ -99,7 +103,7 @@ RUN_STAMPS := $(ANNEAL_STAMPS) $(TAP_STAMPS) $(COMPRESS_STAMP)
 runs: $(RUN_STAMPS)
 
 # ---- parameters that are in no file name ---------------------------------------------------------
-SWEEP_KEY := preset=$(PRESET) discard=$(DISCARD) fig2_gamma=$(FIG2_GAMMA) runs=$(notdir $(RUN_STAMPS))
+SWEEP_KEY := preset=$(PRESET) sweep=$(SWEEP) discard=$(DISCARD) fig2_gamma=$(FIG2_GAMMA) runs=$(notdir $(RUN_STAMPS))
 $(shell mkdir -p $(DATA); test "$$(cat $(DATA)/sweep.key 2>/dev/null)" = '$(SWEEP_KEY)' || printf '%s' '$(SWEEP_KEY)' > $(DATA)/sweep.key)
 KEY := $(DATA)/sweep.key
 
@@ -109,35 +113,29 @@ $(OUT)/analysis.stamp: $(RUN_STAMPS) | $(NETAN)
 	@touch $@
 analyze: $(OUT)/analysis.stamp
 
-# role,stage,run_id,gamma of every run of this sweep (the SQL selects through it).
-$(DATA)/runs.csv: $(RUN_STAMPS) $(KEY)
-	@echo "role,stage,run_id,gamma" > $@.tmp
-	@$(foreach k,$(STAGES),echo "anneal,$(k),$$(cat $(call stage_stamp,$(k))),$(call stage_gamma,$(k))" >> $@.tmp;)
-	@$(foreach g,$(GAMMAS),echo "tapped,0,$$(cat $(RUNS)/tap-g$(g)-$(MEASURE_TAG).run),$(g)" >> $@.tmp;)
-	@for f in $(COMPRESS_STAMP); do echo "compressed,0,$$(cat $$f),0" >> $@.tmp; done
-	@mv $@.tmp $@
-
-# The transient of every measurement run: its first DISCARD taps (netan transient; the state
-# views of schemas/004_states.sql read it).
-$(OUT)/transient.stamp: $(TAP_STAMPS) $(KEY) | $(NETAN)
-	$(NETAN) transient --db $(DB) --discard $(DISCARD) --run $(foreach f,$(TAP_STAMPS),$$(cat $(f)))
+# Every run of this sweep labelled with its role (netan label --replace: the runs of an earlier
+# parameter set lose theirs): the anneal stages in chain order, the measurement runs with their
+# transient (the first DISCARD taps) and the compressed references. The SQL selects through it.
+LABEL = $(NETAN) label --db $(DB) --sweep '$(SWEEP)' --replace
+$(OUT)/labels.stamp: $(RUN_STAMPS) $(KEY) | $(NETAN)
+	$(LABEL) --role anneal --stage 1 $(if $(ANNEAL_STAMPS),--run $(foreach f,$(ANNEAL_STAMPS),$$(cat $(f))))
+	$(LABEL) --role measurement --discard $(DISCARD) $(if $(TAP_STAMPS),--run $(foreach f,$(TAP_STAMPS),$$(cat $(f))))
+	$(LABEL) --role reference $(if $(COMPRESS_STAMP),--run $(foreach f,$(COMPRESS_STAMP),$$(cat $(f))))
 	@touch $@
-STATES_READY := $(OUT)/analysis.stamp $(OUT)/transient.stamp
+STATES_READY := $(OUT)/analysis.stamp $(OUT)/labels.stamp
 
 # Every state of the database with its mean and 95% CI (netan summary; the same numbers as the
 # sweep's tapped.csv and compressed.csv, which the SQL below selects from the same view).
 $(DATA)/summary_all.csv: $(STATES_READY)
 	$(NETAN) summary --db $(DB) --csv > $@
 
-# The SQL of sql/ on the database (read-only), with the sweep's runs in temp table sel. Several
-# run at once under make -j: the busy timeout makes one wait while another opens the WAL.
+# The SQL of sql/ on the database (read-only), the sweep's name in temp table cfg. Several run
+# at once under make -j: the busy timeout makes one wait while another opens the WAL.
 SQLITE = sqlite3 -batch -readonly -csv -header -cmd ".timeout 10000" \
-  -cmd "CREATE TEMP TABLE sel (role TEXT, stage INTEGER, run_id INTEGER, gamma REAL)" \
-  -cmd ".import --csv --skip 1 $(DATA)/runs.csv sel" \
-  -cmd "CREATE TEMP TABLE cfg AS SELECT $(FIG2_GAMMA) AS fig2_gamma" \
+  -cmd "CREATE TEMP TABLE cfg AS SELECT $(FIG2_GAMMA) AS fig2_gamma, '$(SWEEP)' AS sweep" \
   -cmd ".read $(CURDIR)/sql/states.sql" $(DB)
 SQL_DATA := tapped compressed force_networks force_histograms polygon_forces phi_per_tap fig2_snapshot
-$(DATA)/%.csv: $(CURDIR)/sql/%.sql $(CURDIR)/sql/states.sql $(STATES_READY) $(DATA)/runs.csv $(KEY)
+$(DATA)/%.csv: $(CURDIR)/sql/%.sql $(CURDIR)/sql/states.sql $(STATES_READY) $(KEY)
 	$(SQLITE) < $< > $@
 
 DATA_FILES := $(DATA)/summary_all.csv $(foreach d,$(SQL_DATA),$(DATA)/$(d).csv)
@@ -172,8 +170,8 @@ figures: $(FIGURE_FILES)
 
 # ---- report -------------------------------------------------------------------------------------
 $(OUT)/report.html: $(CURDIR)/report.py $(CURDIR)/sql/states.sql $(FIGURE_FILES) $(DATA_FILES) \
-    $(DATA)/runs.csv $(KEY)
-	$(PY) $(CURDIR)/report.py --preset $(PRESET) --db $(DB) --runs $(DATA)/runs.csv \
+    $(STATES_READY) $(KEY)
+	$(PY) $(CURDIR)/report.py --preset $(PRESET) --db $(DB) --sweep '$(SWEEP)' \
 	  --states-sql $(CURDIR)/sql/states.sql --figures $(FIG) -o $@
 report: $(OUT)/report.html
 	@echo "report: $(OUT)/report.html"

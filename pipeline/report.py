@@ -1,19 +1,18 @@
 #!/usr/bin/env python3
 """Writes a preset's self-contained report.html: the figures (inlined), a table per state and the
-paper's key test as numbers (states of equal phi on the two sides of the phi minimum compared
+paper's branch test as numbers (states of equal phi on the two sides of the phi minimum compared
 descriptor by descriptor). Python 3 standard library only. Also prints phi per Gamma on stdout.
 
 Three stages: load() reads the sweep from the database over one read-only connection into plain
 dataclasses (the states and their statistics are the schema's state views, selected for the
-sweep by sql/states.sql, as for every data file); analyse() runs the key test and the
+sweep by sql/states.sql, as for every data file); analyse() runs the branch test and the
 stationarity check on them; the render functions write HTML and the stdout summary.
 
-Usage: report.py --preset P --db results.db --runs data/runs.csv --states-sql sql/states.sql
+Usage: report.py --preset P --db results.db --sweep S --states-sql sql/states.sql
                  --figures DIR -o report.html
 """
 import argparse
 import base64
-import csv
 import dataclasses
 import datetime
 import html
@@ -89,7 +88,7 @@ class State:
 
 @dataclasses.dataclass
 class Run:
-    role: str          # 'anneal', 'tapped' or 'compressed' (data/runs.csv)
+    role: str          # 'anneal', 'measurement' or 'reference' (sweep_runs, netan label)
     stage: int
     run_id: int
     gamma: float
@@ -104,7 +103,7 @@ class Sweep:
     db: str
     tapped: list       # State, by increasing Gamma
     compressed: list   # State, by increasing phi
-    runs: list         # Run, in runs.csv order
+    runs: list         # Run: the anneal stages in order, then by Gamma, then the references
 
 
 def estimate(row, stem):
@@ -112,17 +111,12 @@ def estimate(row, stem):
     return Estimate(row[stem + "_mean"], 0.0 if ci is None else ci)
 
 
-def load(db, runs_csv, states_sql):
-    """The sweep from the database (one read-only connection) and its run list."""
-    with open(runs_csv, newline="") as f:
-        listed = [r for r in csv.DictReader(f) if r["run_id"]]
+def load(db, sweep_name, states_sql):
+    """The sweep `sweep_name` from the database (one read-only connection) and its runs."""
     con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
     con.row_factory = sqlite3.Row
     try:
-        con.execute("CREATE TEMP TABLE sel (role TEXT, stage INTEGER, run_id INTEGER, gamma REAL)")
-        con.executemany("INSERT INTO sel VALUES (?, ?, ?, ?)",
-                        [(r["role"], int(r["stage"]), int(r["run_id"]), float(r["gamma"]))
-                         for r in listed])
+        con.execute("CREATE TEMP TABLE cfg AS SELECT ? AS sweep", (sweep_name,))
         with open(states_sql) as f:
             con.executescript(f.read())
         halves = {}
@@ -142,6 +136,9 @@ def load(db, runs_csv, states_sql):
                 phi_min=r["phi_min"], phi_max=r["phi_max"],
                 values={stem: estimate(r, stem) for stem in STEMS},
                 halves=tuple(halves.get(key, ())) if len(halves.get(key, ())) == 2 else ()))
+        listed = con.execute(
+            "SELECT * FROM sel ORDER BY CASE role WHEN 'anneal' THEN 0 WHEN 'measurement' THEN 1 "
+            "ELSE 2 END, stage, gamma, run_id").fetchall()
         runs = []
         for r in listed:
             rid = int(r["run_id"])
@@ -275,7 +272,7 @@ def stationarity(state):
 def tap_rate(runs):
     """Taps per second per process over the finished tapsim runs (anneal and measurement)."""
     work = [(r.wall_s, r.taps) for r in runs
-            if r.role in ("anneal", "tapped") and r.wall_s is not None and r.taps]
+            if r.role in ("anneal", "measurement") and r.wall_s is not None and r.taps]
     wall = sum(w for w, _ in work)
     return sum(t for _, t in work) / wall if wall > 0 else None
 
@@ -311,7 +308,7 @@ def comparison_table(rows, first):
 
 def tap_model(runs):
     """One sentence on the tap and the bed of the tapsim runs, from their stored parameters."""
-    tapsim = [r for r in runs if r.role in ("anneal", "tapped")]
+    tapsim = [r for r in runs if r.role in ("anneal", "measurement")]
     values = {}
     for name in ("nu", "n", "width", "mu", "polydispersity"):
         found = sorted({r.params[name] for r in tapsim if name in r.params})
@@ -364,9 +361,10 @@ LEGEND = ("A cell is the relative difference (second − first)/|first|; <span c
 
 
 def key_test_html(sweep, analysis):
-    pairs = ("<h3>Pairs of states at equal φ anywhere in the sweep</h3><p>Every two tapped "
-             "states at different Γ whose φ CIs overlap: the paper's question (are states of "
-             "equal φ reached with different Γ the same?) without the minimum. " + LEGEND +
+    pairs = ("<h3>Secondary: pairs of states at equal φ anywhere in the sweep</h3><p>Every two "
+             "tapped states at different Γ whose φ CIs overlap: the paper's question (are states "
+             "of equal φ reached with different Γ the same?) without the minimum; not the branch "
+             "test above. " + LEGEND +
              "</p>" + comparison_table(analysis.pairs, "states"))
     if analysis.minimum is None:
         return ("<p><strong>No interior φ minimum in this sweep</strong> (the lowest φ is at an "
@@ -407,22 +405,36 @@ def stationarity_note(states, checks):
             "(the minimum, the pairs) are about the protocol, not the steady states.</p>")
 
 
+def comparison_line(row, names=None):
+    """One comparison as text: each descriptor's (b - a)/|a|, * where the 95% CIs separate."""
+    return ", ".join(f"{c.name} {c.rel:+.1%}{'*' if c.separate else ''}" for c in row.cells
+                     if c.name != "φ" and (names is None or c.name in names))
+
+
 def stdout_summary(preset, sweep, analysis):
+    """What a preset prints at the end: the branch test first (the result, as the report's and
+    the README's headline), then phi per Gamma, then the secondary equal-phi pairs."""
     discards = sorted({s.discard for s in sweep.tapped})
-    lines = [f"{preset}: phi per Gamma (taps after the first "
-             f"{' / '.join(str(d) for d in discards)}; mean ± 95% CI)"]
+    lines = [f"{preset}: the branch test (each state below the phi minimum against the high-Gamma "
+             "branch interpolated at its phi; * = 95% CIs separate)"]
+    if analysis.minimum is None:
+        lines.append("  no interior minimum of phi in this sweep: no branches to compare")
+    for row in analysis.key_test:
+        lines.append(f"  {row.label} vs {row.how}: {comparison_line(row)}")
+    lines.append(f"phi per Gamma (taps after the first "
+                 f"{' / '.join(str(d) for d in discards)}; mean ± 95% CI)")
     for i, s in enumerate(sweep.tapped):
         mark = "  <- minimum" if i == analysis.minimum else ""
         c = analysis.checks.get(s.run)
         lines.append(f"  Gamma {s.gamma:6g}  n {s.n:4d}  phi {fmt(s.values['phi'], digits=5)}  "
                      f"{c.status if c else ''}{mark}"
                      + (f"  (relaxation capped in {s.n_capped} kept taps)" if s.n_capped else ""))
-    if analysis.minimum is None:
-        lines.append("  no interior minimum of phi in this sweep")
+    if analysis.pairs:
+        lines.append("secondary pairs (two tapped states whose phi CIs overlap, anywhere in the "
+                     "sweep; not the branch test):")
     for row in analysis.pairs:
-        shown = ", ".join(f"{c.name} {c.rel:+.1%}{'*' if c.separate else ''}" for c in row.cells
-                          if c.name in ("⟨k⟩", "⟨l⟩", "D", "triangles", "hexagons"))
-        lines.append(f"  equal phi, {row.label}: {shown}  (* = 95% CIs separate)")
+        shown = comparison_line(row, ("⟨k⟩", "⟨l⟩", "D", "triangles", "hexagons"))
+        lines.append(f"  {row.label}: {shown}")
     return "\n".join(lines)
 
 
@@ -430,7 +442,7 @@ def report_html(preset, sweep, analysis, figures):
     discards = " / ".join(str(d) for d in sorted({s.discard for s in sweep.tapped}))
     run_rows = "".join(
         f"<tr><td>{r.role}</td><td>{r.stage if r.role == 'anneal' else ''}</td>"
-        f"<td>{r.run_id}</td><td>{f'{r.gamma:g}' if r.role != 'compressed' else ''}</td>"
+        f"<td>{r.run_id}</td><td>{f'{r.gamma:g}' if r.role != 'reference' else ''}</td>"
         + (f"<td>{r.taps}</td><td>{r.wall_s:.0f}</td>" if r.wall_s is not None
            else "<td></td><td></td>") + "</tr>"
         for r in sweep.runs)
@@ -450,7 +462,7 @@ def report_html(preset, sweep, analysis, figures):
         "state's snapshots, which are correlated from tap to tap: the true uncertainty is "
         "larger).</p>",
         tap_model(sweep.runs),
-        "<h2>Key test: equal φ on the two sides of the minimum</h2>",
+        "<h2>The branch test: equal φ on the two sides of the minimum</h2>",
         key_test_html(sweep, analysis),
         stationarity_note(sweep.tapped, analysis.checks), capped_note(sweep.tapped),
         state_table(sweep.tapped, "Tapped states", analysis.checks),
@@ -458,7 +470,7 @@ def report_html(preset, sweep, analysis, figures):
     if sweep.compressed:
         parts.append(state_table(sweep.compressed, "Compressed states"))
         for r in sweep.runs:
-            if r.role == "compressed":
+            if r.role == "reference":
                 phi_j = "none (not jammed)" if r.phi_j is None else f"{r.phi_j:.4f}"
                 parts.append(f"<p>Compress run {r.run_id} (μ = {r.params.get('mu')}): jamming "
                              f"point φ_J = {phi_j}.</p>")
@@ -480,10 +492,10 @@ def report_html(preset, sweep, analysis, figures):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    for name in ("--preset", "--db", "--runs", "--states-sql", "--figures", "-o"):
+    for name in ("--preset", "--db", "--sweep", "--states-sql", "--figures", "-o"):
         p.add_argument(name, required=True)
     args = p.parse_args()
-    sweep = load(args.db, args.runs, args.states_sql)
+    sweep = load(args.db, args.sweep, args.states_sql)
     analysis = analyse(sweep)
     print(stdout_summary(args.preset, sweep, analysis))
     with open(args.o, "w") as f:

@@ -3,8 +3,10 @@
 # compressed runs) through tapsim, compress, netan, SQL, gnuplot and the report, then checks
 # that every figure and the report exist and are not empty, that the summary has one row per
 # state and every consumer the same numbers per state (tests/pipeline/tiny_states_check.py),
-# and that running make again does nothing; then interrupts a second
-# sweep while it measures and checks that re-running make resumes it without redoing anything.
+# that every run is labelled with its role and every documented query returns rows
+# (tests/pipeline/doc_queries_check.py), and that running make again does nothing; then
+# interrupts a second sweep while it measures and checks that re-running make resumes it without
+# redoing anything.
 # Usage: test-tiny.sh BUILD_DIR RESULTS_DIR
 set -euo pipefail
 build=$1
@@ -47,6 +49,18 @@ compressed_rows=$(($(wc -l < "$out/data/compressed.csv") - 1))
 # raw snapshots.
 python3 "$here/../tests/pipeline/tiny_states_check.py" "$out" "$(preset_value DISCARD)" \
   "$(wc -w <<< "$(preset_value COMPRESS_SEEDS)")" || fail "the consumers disagree on the states"
+
+# Every documented query (README.md and docs/queries.md) succeeds on this database and returns
+# rows; the sweep is the tiny preset's.
+python3 "$here/../tests/pipeline/doc_queries_check.py" "$out/results.db" tiny \
+  "$here/../README.md" "$here/../docs/queries.md" || fail "a documented query fails or is empty"
+# The runs know their roles: the anneal stages, one measurement run per Gamma, the references.
+roles=$(sqlite3 "$out/results.db" "SELECT group_concat(role || coalesce(stage, ''), ' ') FROM
+          (SELECT role, stage FROM sweep_runs WHERE sweep = 'tiny' ORDER BY role, stage)")
+expected="$(for k in $(seq 1 "$(wc -w <<< "$(preset_value ANNEAL)")"); do printf 'anneal%s ' "$k"; done)"
+expected+="$(for g in $gammas; do printf 'measurement '; done)"
+expected+="$(for s in $(preset_value COMPRESS_SEEDS); do printf 'reference '; done)"
+[ "$roles" = "${expected% }" ] || fail "sweep_runs of tiny: '$roles', expected '${expected% }'"
 
 # Nothing to do the second time: make -q says up to date, and a real run changes no file.
 "${mk[@]}" -q "$out/report.html" || fail "make -q: the report is not up to date after a full run"

@@ -9,5 +9,5 @@ gn_add_executable(netan
     render_command.cpp
     stored_packing.cpp
     summary_command.cpp
-    transient_command.cpp
+    label_command.cpp
   DEPS gn::network gn::store gn::app Boost::program_options fmt::fmt Threads::Threads)

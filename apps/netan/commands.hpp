@@ -21,8 +21,10 @@ int file_command(int argc, char** argv);
 int analyze_command(int argc, char** argv);
 /// `netan summary`: per-state means and 95% confidence intervals (summary_command.cpp).
 int summary_command(int argc, char** argv);
-/// `netan transient`: records the transient of tapsim runs (transient_command.cpp).
+/// `netan transient`: records the transient of tapsim runs (label_command.cpp).
 int transient_command(int argc, char** argv);
+/// `netan label`: records the sweep and role of runs, and a transient (label_command.cpp).
+int label_command(int argc, char** argv);
 /// `netan export`: one stored snapshot as CSV, extended XYZ or LAMMPS dumps (export_command.cpp).
 int export_command(int argc, char** argv);
 /// `netan render`: one stored snapshot as an SVG picture of its networks (render_command.cpp).
@@ -36,6 +38,7 @@ inline constexpr Command kCommands[] = {
     {"summary", "per-state means and 95% confidence intervals of the stored metrics",
      summary_command},
     {"transient", "record how many taps of each tapsim run are its transient", transient_command},
+    {"label", "record the sweep and role of runs (anneal, measurement, reference)", label_command},
     {"export", "write one stored snapshot as CSV, extended XYZ or LAMMPS dump files",
      export_command},
     {"render", "draw one stored snapshot (grains, contact and force networks, polygons) as SVG",

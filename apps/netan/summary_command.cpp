@@ -1,8 +1,9 @@
 // netan summary: per state, n, mean and 95% confidence interval of the paper's quantities.
 //
 // The states, their transients and their statistics are the state_summary view of
-// schemas/004_states.sql, the one definition the pipeline's SQL, its report and users' queries
-// read too; this command only selects an analysis and prints the view's rows.
+// schemas/004_states.sql (with the runs' sweep and role, schemas/007_roles.sql), the one definition
+// the pipeline's SQL, its report and users' queries read too; this command only selects an analysis
+// and prints the view's rows.
 #include <fmt/format.h>
 
 #include <array>
@@ -51,20 +52,32 @@ struct StateRow {
   double gamma = 0.0;
   std::int64_t state_run = 0, state_seq = 0, discard = 0, n = 0, runs = 0, first_seq = 0,
                last_seq = 0, n_capped = 0;
+  std::string sweep, role;  ///< of the state's run (netan label); empty if unlabelled
   std::array<Stat, kQuantities.size()> stats;
 };
 
 /// The columns of StateRow in its order, which is also the CSV's.
 constexpr const char* kStateColumns =
-    "state_kind, gamma, state_run, state_seq, discard, n, runs, first_seq, last_seq, n_capped";
+    "state_kind, gamma, state_run, state_seq, discard, n, runs, first_seq, last_seq, n_capped, "
+    "sweep, role";
 
-std::vector<StateRow> read_states(store::Database& db, std::int64_t analysis_id) {
+/// Which states to print: those of a sweep, of a role, or every state.
+struct StateFilter {
+  std::optional<std::string> sweep, role;
+};
+
+std::vector<StateRow> read_states(store::Database& db, std::int64_t analysis_id,
+                                  const StateFilter& filter) {
   std::string columns = kStateColumns;
   for (const Quantity& q : kQuantities) columns += fmt::format(", {0}_mean, {0}_ci", q.column);
-  store::Statement st(db, fmt::format("SELECT {} FROM state_summary WHERE analysis_id = ?"
-                                      " ORDER BY state_kind DESC, gamma, state_run, state_seq",
-                                      columns));
+  store::Statement st(db,
+                      fmt::format("SELECT {} FROM state_summary WHERE analysis_id = ?"
+                                  " AND (?2 IS NULL OR sweep = ?2) AND (?3 IS NULL OR role = ?3)"
+                                  " ORDER BY state_kind DESC, gamma, state_run, state_seq",
+                                  columns));
   st.bind(1, analysis_id);
+  if (filter.sweep) st.bind(2, *filter.sweep);
+  if (filter.role) st.bind(3, *filter.role);
   std::vector<StateRow> rows;
   while (st.step()) {
     StateRow r;
@@ -74,6 +87,10 @@ std::vector<StateRow> read_states(store::Database& db, std::int64_t analysis_id)
     for (std::int64_t* v : {&r.state_run, &r.state_seq, &r.discard, &r.n, &r.runs, &r.first_seq,
                             &r.last_seq, &r.n_capped})
       *v = st.column_int(col++);
+    for (std::string* v : {&r.sweep, &r.role}) {
+      if (!st.column_is_null(col)) *v = st.column_text(col);
+      ++col;
+    }
     for (Stat& s : r.stats) {
       s.mean = st.column_double(col++);
       if (!st.column_is_null(col)) s.ci = st.column_double(col);
@@ -90,9 +107,9 @@ void print_csv(std::int64_t analysis_id, const std::vector<StateRow>& states) {
   for (const Quantity& q : kQuantities) header += fmt::format(",{0}_mean,{0}_ci", q.column);
   fmt::print("{}\n", header);
   for (const StateRow& s : states) {
-    std::string line =
-        fmt::format("{},{},{},{},{},{},{},{},{},{},{}", analysis_id, s.kind, s.gamma, s.state_run,
-                    s.state_seq, s.discard, s.n, s.runs, s.first_seq, s.last_seq, s.n_capped);
+    std::string line = fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}", analysis_id, s.kind,
+                                   s.gamma, s.state_run, s.state_seq, s.discard, s.n, s.runs,
+                                   s.first_seq, s.last_seq, s.n_capped, s.sweep, s.role);
     for (const Stat& st : s.stats)
       line += fmt::format(",{},{}", st.mean, st.ci ? fmt::format("{}", *st.ci) : std::string());
     fmt::print("{}\n", line);
@@ -111,7 +128,9 @@ void print_table(const store::AnalysisRecord& analysis, const std::vector<StateR
                           s.gamma, s.discard)
             : fmt::format("compressed, requested phi no. {} of {} run(s) from run {}", s.state_seq,
                           s.runs, s.state_run);
-    fmt::print("\n{}  n = {} (seq {}..{})\n", state, s.n, s.first_seq, s.last_seq);
+    const std::string label =
+        s.sweep.empty() ? std::string() : fmt::format("  [sweep {}, {}]", s.sweep, s.role);
+    fmt::print("\n{}  n = {} (seq {}..{}){}\n", state, s.n, s.first_seq, s.last_seq, label);
     for (std::size_t q = 0; q < kQuantities.size(); ++q) {
       const Stat& st = s.stats[q];
       fmt::print("  {:<12} {:>12.6g} ± {:<10}\n", kQuantities[q].label, st.mean,
@@ -130,19 +149,29 @@ int summary_command(int argc, char** argv) {
   opts.add_options()("help,h", "show this help and exit")(
       "db", po::value(&db_path)->default_value(db_path), "results database")(
       "analysis", po::value(&analysis_id), "analysis id (default: the most recent)")(
-      "csv", "CSV with a header instead of a table");
+      "csv", "CSV with a header instead of a table")("sweep", po::value<std::string>(),
+                                                     "only the states of this sweep (netan label)")(
+      "role", po::value<std::string>(), "only the states of this role: measurement, reference...");
   po::variables_map vm;
   if (!parse_options(
           argc, argv, opts,
-          "Usage: netan summary --db FILE [--analysis ID] [--csv]\n"
+          "Usage: netan summary --db FILE [--analysis ID] [--sweep NAME] [--role ROLE] [--csv]\n"
           "Per state (a tapsim run after its transient, or the packings of one requested phi\n"
           "pooled over the compress seeds): n, mean and 95% confidence interval of phi, <k>,\n"
           "<l>, D, polygon counts (full contact network) and the trace of Sigma: the\n"
           "state_summary view. A run's transient is its first 500 taps unless netan transient\n"
-          "set another; the deposit (seq 0) is never counted.\n\n",
+          "set another; the deposit (seq 0) is never counted. --sweep and --role select the\n"
+          "states whose run netan label labelled so (a compressed state: its lowest run).\n\n",
           vm))
     return 0;
 
+  StateFilter filter;
+  if (vm.count("sweep")) filter.sweep = vm["sweep"].as<std::string>();
+  if (vm.count("role")) {
+    filter.role = vm["role"].as<std::string>();
+    if (*filter.role != "anneal" && *filter.role != "measurement" && *filter.role != "reference")
+      usage_error("--role {}: must be anneal, measurement or reference", *filter.role);
+  }
   store::Database db(db_path, store::OpenMode::ReadOnly);
   store::MetricStore metrics(db);
   std::optional<store::AnalysisRecord> analysis;
@@ -154,7 +183,7 @@ int summary_command(int argc, char** argv) {
     if (all.empty()) usage_error("database '{}' has no analyses: run netan analyze", db_path);
     analysis = all.back();
   }
-  const auto states = read_states(db, analysis->analysis_id);
+  const auto states = read_states(db, analysis->analysis_id, filter);
   if (vm.count("csv"))
     print_csv(analysis->analysis_id, states);
   else

@@ -2,12 +2,15 @@
 # The schema files are compiled into the library so the tools need no data files at run time.
 set(GN_SCHEMA_FILES ${PROJECT_SOURCE_DIR}/schemas/001_initial.sql
   ${PROJECT_SOURCE_DIR}/schemas/002_network.sql ${PROJECT_SOURCE_DIR}/schemas/003_compress.sql
-  ${PROJECT_SOURCE_DIR}/schemas/004_states.sql)
+  ${PROJECT_SOURCE_DIR}/schemas/004_states.sql
+  ${PROJECT_SOURCE_DIR}/schemas/007_roles.sql)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GN_SCHEMA_FILES})
 file(READ ${PROJECT_SOURCE_DIR}/schemas/001_initial.sql GN_SCHEMA_001)
 file(READ ${PROJECT_SOURCE_DIR}/schemas/002_network.sql GN_SCHEMA_002)
 file(READ ${PROJECT_SOURCE_DIR}/schemas/003_compress.sql GN_SCHEMA_003)
 file(READ ${PROJECT_SOURCE_DIR}/schemas/004_states.sql GN_SCHEMA_004)
+# 007 follows 004 directly on this branch (005 and 006 come from other branches).
+file(READ ${PROJECT_SOURCE_DIR}/schemas/007_roles.sql GN_SCHEMA_007)
 configure_file(src/schema_sql.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/schema_sql.cpp @ONLY)
 
 gn_add_library(store

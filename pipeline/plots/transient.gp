@@ -2,7 +2,7 @@
 # measurement runs are averaged after the first `discard` taps (dashed line).
 W = 1300; H = 520; @TERM
 f = data.'/phi_per_tap.csv'
-KA = ks(f, 'anneal'); KT = ks(f, 'tapped')
+KA = ks(f, 'anneal'); KT = ks(f, 'measurement')
 gam(role, k) = system(sprintf("awk -F, '$1 == \"%s\" && $2 == %d { print $4; exit }' %s", role, k, f))
 set multiplot layout 1,2 title 'Packing fraction after every tap'
 set xlabel 'taps since the annealing chain started'; set ylabel 'φ'
@@ -11,5 +11,5 @@ plot for [w in KA] f using 'x':(of('anneal', int(w), 'phi')) with linespoints lt
 set title sprintf("(b) measurement runs from the anneal's end; averaged after tap %d", discard)
 set xlabel 'tap'
 set arrow 1 from discard, graph 0 to discard, graph 1 nohead dt 2 lc rgb '#444444'
-plot for [w in KT] f using 'x':(of('tapped', int(w), 'phi')) with linespoints lt int(w)+1 pt 7 ps 0.5 title 'Γ = '.gam('tapped', int(w))
+plot for [w in KT] f using 'x':(of('measurement', int(w), 'phi')) with linespoints lt int(w)+1 pt 7 ps 0.5 title 'Γ = '.gam('measurement', int(w))
 unset multiplot

@@ -3,7 +3,7 @@
 WITH tapruns AS (
   SELECT sel.role, sel.stage, sel.run_id, sel.gamma,
          (SELECT max(seq) FROM snapshots s WHERE s.run_id = sel.run_id) AS taps
-  FROM sel WHERE sel.role IN ('anneal', 'tapped')),
+  FROM sel WHERE sel.role IN ('anneal', 'measurement')),
 placed AS (
   SELECT *,
          CASE WHEN role = 'anneal' THEN coalesce(sum(taps) OVER (PARTITION BY role ORDER BY stage

@@ -423,7 +423,8 @@ INSTANTIATE_TEST_SUITE_P(
 INSTANTIATE_TEST_SUITE_P(
     Summary, NetanBadInput,
     ::testing::Values(BadInput{{"summary", "--db", "DB", "--analysis", "7"}, "analysis 7"},
-                      BadInput{{"summary", "--db", "DB", "--discard", "2"}, "discard"}));
+                      BadInput{{"summary", "--db", "DB", "--discard", "2"}, "discard"},
+                      BadInput{{"summary", "--db", "DB", "--role", "warmup"}, "warmup"}));
 
 INSTANTIATE_TEST_SUITE_P(
     Transient, NetanBadInput,
@@ -431,6 +432,31 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{{"transient", "--db", "DB"}, "discard"},
                       BadInput{{"transient", "--db", "DB", "--discard", "2", "--run", "99"},
                                "run 99"}));
+
+INSTANTIATE_TEST_SUITE_P(
+    Label, NetanBadInput,
+    ::testing::Values(
+        BadInput{{"label", "--db", "DB", "--sweep", "s", "--role", "warmup", "--run", "1"},
+                 "warmup"},
+        BadInput{{"label", "--db", "DB", "--sweep", "s", "--role", "warmup", "--replace"},
+                 "warmup"},
+        BadInput{{"label", "--db", "DB", "--sweep", "", "--role", "measurement", "--run", "1"},
+                 "sweep"},
+        BadInput{{"label", "--db", "DB", "--sweep", "s", "--role", "anneal", "--run", "1"},
+                 "stage"},
+        BadInput{{"label", "--db", "DB", "--sweep", "s", "--role", "anneal", "--stage", "0",
+                  "--run", "1"},
+                 "stage"},
+        BadInput{{"label", "--db", "DB", "--sweep", "s", "--role", "measurement", "--stage", "2",
+                  "--run", "1"},
+                 "stage"},
+        BadInput{{"label", "--db", "DB", "--sweep", "s", "--role", "measurement", "--discard", "-3",
+                  "--run", "1"},
+                 "--discard"},
+        BadInput{{"label", "--db", "DB", "--sweep", "s", "--role", "measurement", "--run", "99"},
+                 "run 99"},
+        BadInput{{"label", "--db", "DB", "--sweep", "s", "--role", "measurement"}, "--run"},
+        BadInput{{"label", "--db", "DB", "--role", "measurement", "--run", "1"}, "sweep"}));
 
 INSTANTIATE_TEST_SUITE_P(
     Export, NetanBadInput,
@@ -573,6 +599,77 @@ TEST_F(NetanDb, SummaryMeansAndIntervalsMatchTheStoredRows) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* label : {"analysis 1", "phi", "<k>", "<l>", "D", "8+ polygons", "Sigma trace"})
     EXPECT_NE(r.out.find(label), std::string::npos) << label;
+}
+
+/// The rows of sweep_runs as text, in run order (NULL as "-").
+std::string labels_of(const std::string& db) {
+  store::Database d(db, store::OpenMode::ReadOnly);
+  store::Statement st(d,
+                      "SELECT run_id, coalesce(sweep, '-'), coalesce(role, '-'),"
+                      " coalesce(stage, '-'), coalesce(discard, '-') FROM sweep_runs"
+                      " ORDER BY run_id");
+  std::string out;
+  while (st.step())
+    out += fmt::format("{} {} {} {} {}\n", st.column_int(0), st.column_text(1), st.column_text(2),
+                       st.column_text(3), st.column_text(4));
+  return out;
+}
+
+TEST_F(NetanDb, LabelRecordsSweepRoleAndTransientAndSummarySelectsByThem) {
+  const std::string db = copy_of_bed();
+  ASSERT_EQ(netan(dir_, {"analyze", "--db", db, "-q"}).exit_code, 0);
+  const std::vector<std::string> label = {"label",  "--db",        db,          "--sweep", "quick",
+                                          "--role", "measurement", "--discard", "2",       "--run",
+                                          "1"};
+  auto r = netan(dir_, label);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(labels_of(db), "1 quick measurement - 2\n");
+  // Labelling again with the same arguments changes nothing.
+  ASSERT_EQ(netan(dir_, label).exit_code, 0);
+  EXPECT_EQ(labels_of(db), "1 quick measurement - 2\n");
+
+  // netan summary selects the state by its sweep and role: taps 3..8.
+  r = netan(dir_, {"summary", "--db", db, "--csv", "--sweep", "quick", "--role", "measurement"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto rows = parse_csv(r.out);
+  ASSERT_EQ(rows.size(), 1u) << r.out;
+  EXPECT_EQ(rows[0].at("sweep"), "quick");
+  EXPECT_EQ(rows[0].at("role"), "measurement");
+  EXPECT_EQ(rows[0].at("n"), "6");
+  for (const std::vector<std::string>& other :
+       {std::vector<std::string>{"--sweep", "paper"}, {"--role", "anneal"}}) {
+    std::vector<std::string> args = {"summary", "--db", db, "--csv"};
+    args.insert(args.end(), other.begin(), other.end());
+    r = netan(dir_, args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(parse_csv(r.out).empty()) << other[1] << ": " << r.out;
+  }
+  r = netan(dir_, {"summary", "--db", db, "--sweep", "quick"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("[sweep quick, measurement]"), std::string::npos) << r.out;
+
+  // A refused label (bad role) exits 2 and leaves the labels as they were.
+  r = netan(dir_, {"label", "--db", db, "--sweep", "other", "--role", "measured", "--run", "1"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(labels_of(db), "1 quick measurement - 2\n");
+
+  // A new label replaces the role and keeps the transient; --stage numbers the chain.
+  ASSERT_EQ(netan(dir_, {"label", "--db", db, "--sweep", "quick", "--role", "anneal", "--stage",
+                         "3", "--run", "1"})
+                .exit_code,
+            0);
+  EXPECT_EQ(labels_of(db), "1 quick anneal 3 2\n");
+  // --replace without runs clears the sweep's runs of that role; the transient stays.
+  ASSERT_EQ(netan(dir_, {"label", "--db", db, "--sweep", "quick", "--role", "anneal", "--replace"})
+                .exit_code,
+            0);
+  EXPECT_EQ(labels_of(db), "1 - - - 2\n");
+  r = netan(dir_, {"summary", "--db", db, "--csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  rows = parse_csv(r.out);
+  ASSERT_EQ(rows.size(), 1u) << r.out;
+  EXPECT_EQ(rows[0].at("sweep"), "");
+  EXPECT_EQ(rows[0].at("n"), "6");
 }
 
 // --- export --------------------------------------------------------------------------------

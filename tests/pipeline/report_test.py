@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Unit tests of pipeline/report.py's analysis (the equal-phi key test and the stationarity
-check) on small synthetic states whose answers are worked out by hand in the comments."""
+"""Unit tests of pipeline/report.py's analysis (the branch test at equal phi, the stdout summary
+and the stationarity check) on small synthetic states whose answers are worked out by hand in the
+comments."""
 import os
 import sys
 import unittest
@@ -81,6 +82,26 @@ class KeyTest(unittest.TestCase):
         self.assertEqual(report.equal_phi_pairs(SWEEP), [])
 
 
+class StdoutSummary(unittest.TestCase):
+    def test_leads_with_the_branch_test_then_the_secondary_pairs(self):
+        # Minimum at Gamma = 4; Gamma = 6 at 0.815 ± 0.004 overlaps Gamma = 2 (a secondary pair).
+        # Branch test of Gamma = 2 (phi 0.82): between 6 (0.815) and 10 (0.85), t = 0.005/0.035
+        # = 1/7, triangles of the branch (6/7) 0 + (1/7) 14 = 2 against 8: -75.0%, CIs 1 and
+        # 3/7 separate (6 > 1.43). Gamma = 1 (0.86) is above the branch: the closest, 10.
+        tapped = SWEEP[:3] + [state(6, (0.815, 0.004))] + SWEEP[4:]
+        sweep = report.Sweep(db="x.db", tapped=tapped, compressed=[], runs=[])
+        lines = report.stdout_summary("t", sweep, report.analyse(sweep)).splitlines()
+        self.assertIn("the branch test", lines[0])
+        self.assertTrue(lines[1].startswith("  Γ = 1 vs closest, Γ = 10: "), lines[1])
+        self.assertTrue(lines[2].startswith("  Γ = 2 vs interpolated Γ 6–10: "), lines[2])
+        self.assertIn("triangles -75.0%*", lines[2])
+        self.assertTrue(lines[3].startswith("phi per Gamma"), lines[3])
+        self.assertIn("<- minimum", lines[3 + 3])
+        self.assertTrue(lines[9].startswith("secondary pairs"), lines[9])
+        self.assertTrue(lines[10].startswith("  Γ = 2 vs 6: "), lines[10])
+        self.assertEqual(len(lines), 11)
+
+
 class Stationarity(unittest.TestCase):
     def test_verdicts(self):
         # phi moves by 0.0005 < 0.001 over the kept taps: frozen, whatever the halves say.
@@ -105,9 +126,9 @@ class Stationarity(unittest.TestCase):
 
     def test_tap_rate_is_taps_per_second_of_finished_tapsim_runs(self):
         runs = [report.Run("anneal", 1, 1, 8, taps=10, wall_s=20.0, phi_j=None, params={}),
-                report.Run("tapped", 0, 2, 2, taps=30, wall_s=20.0, phi_j=None, params={}),
-                report.Run("tapped", 0, 3, 4, taps=5, wall_s=None, phi_j=None, params={}),
-                report.Run("compressed", 0, 4, 0, taps=2, wall_s=99.0, phi_j=0.84, params={})]
+                report.Run("measurement", 0, 2, 2, taps=30, wall_s=20.0, phi_j=None, params={}),
+                report.Run("measurement", 0, 3, 4, taps=5, wall_s=None, phi_j=None, params={}),
+                report.Run("reference", 0, 4, 0, taps=2, wall_s=99.0, phi_j=0.84, params={})]
         self.assertAlmostEqual(report.tap_rate(runs), 40 / 40.0, places=12)
 
 

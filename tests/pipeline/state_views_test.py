@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""The state views of schemas/004_states.sql on a database built from schemas/*.sql with
-hand-made rows: which snapshots make a state (transient from `transients`, else 500; compress
-seeds pooled, other parameters not), and n, mean, var, ci and the halves computed by hand."""
+"""The state views of schemas/004_states.sql and 007_roles.sql on a database built from
+schemas/*.sql with hand-made rows: which snapshots make a state (transient from `sweep_runs`,
+else 500; compress seeds pooled, other parameters not), n, mean, var, ci and the halves computed
+by hand, the runs' sweep and role, and the migration of a version-4 `transients` table."""
 import math
 import os
 import sqlite3
@@ -10,10 +11,11 @@ import unittest
 SCHEMAS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "schemas")
 
 
-def database():
+def database(before=None):
+    """The schema of schemas/*.sql (only the files named before `before`, if given)."""
     con = sqlite3.connect(":memory:")
     for name in sorted(os.listdir(SCHEMAS)):
-        if name.endswith(".sql"):
+        if name.endswith(".sql") and (before is None or name < before):
             with open(os.path.join(SCHEMAS, name)) as f:
                 con.executescript(f.read())
     con.execute("INSERT INTO analyses VALUES (1, 'a', 't', 'v')")
@@ -54,9 +56,9 @@ class StateViews(unittest.TestCase):
                                 " state_run, state_seq", (kind,)).fetchall()
 
     def test_tapped_state_after_its_transient(self):
-        # Without a transients row the paper's 500 taps: an 8-tap run has no state.
+        # Without a sweep_runs row the paper's 500 taps: an 8-tap run has no state.
         self.assertEqual(self.summary("tapped"), [])
-        self.con.execute("INSERT INTO transients VALUES (1, 3)")
+        self.con.execute("INSERT INTO sweep_runs (run_id, discard) VALUES (1, 3)")
         (s,) = self.summary("tapped")
         # seq 4..8: phi 0.84 .. 0.88, mean 0.86, var = (4 + 1 + 0 + 1 + 4) 1e-4 / 4 = 2.5e-4.
         self.assertEqual((s["n"], s["first_seq"], s["last_seq"], s["discard"]), (5, 4, 8, 3))
@@ -74,7 +76,7 @@ class StateViews(unittest.TestCase):
         self.assertAlmostEqual(halves[1][2], 0.87, places=12)
 
     def test_discard_zero_still_drops_the_start_packing(self):
-        self.con.execute("INSERT INTO transients VALUES (1, 0)")
+        self.con.execute("INSERT INTO sweep_runs (run_id, discard) VALUES (1, 0)")
         (s,) = self.summary("tapped")
         self.assertEqual((s["n"], s["first_seq"]), (8, 1))
 
@@ -89,6 +91,53 @@ class StateViews(unittest.TestCase):
         # One packing: no variance, no CI.
         self.assertIsNone(rows[2]["mean_degree_var"])
         self.assertIsNone(rows[2]["mean_degree_ci"])
+
+    def test_sweep_and_role_of_the_states(self):
+        con = self.con
+        con.execute("INSERT INTO sweep_runs VALUES (1, 'quick', 'measurement', NULL, 3)")
+        con.execute("INSERT INTO sweep_runs VALUES (2, 'quick', 'reference', NULL, NULL)")
+        con.execute("INSERT INTO sweep_runs VALUES (3, 'quick', 'reference', NULL, NULL)")
+        rows = con.execute("SELECT state_kind, state_run, state_seq, gamma, n FROM state_summary"
+                           " WHERE sweep = 'quick' AND role = 'measurement'").fetchall()
+        self.assertEqual(rows, [("tapped", 1, 0, 2.0, 5)])
+        # A compressed state has the label of its lowest run (2; run 4 is unlabelled).
+        rows = con.execute("SELECT state_run, state_seq FROM state_summary WHERE role ="
+                           " 'reference' ORDER BY state_seq").fetchall()
+        self.assertEqual(rows, [(2, 1), (2, 2)])
+        # state_runs: the run's Gamma from its parameters (compress: 0) beside its label.
+        con.execute("INSERT INTO run_params VALUES (1, 'gamma', '2.5')")
+        self.assertEqual(con.execute("SELECT run_gamma, sweep, role, discard FROM state_runs"
+                                     " WHERE run_id = 1").fetchone(),
+                         (2.5, "quick", "measurement", 3))
+        self.assertEqual(con.execute("SELECT run_gamma FROM state_runs WHERE run_id = 2")
+                         .fetchone(), (0.0,))
+
+    def test_bad_labels_are_refused(self):
+        bad = ["(1, 'quick', 'warmup', NULL, NULL)",   # not a role
+               "(1, 'quick', 'anneal', NULL, NULL)",   # an anneal stage without its order
+               "(1, 'quick', 'measurement', 2, NULL)",  # a stage outside the anneal
+               "(1, NULL, 'measurement', NULL, NULL)",  # a role without a sweep
+               "(1, '', 'measurement', NULL, NULL)",    # an empty sweep name
+               "(1, 'quick', 'measurement', NULL, -1)"]  # a negative transient
+        for values in bad:
+            with self.assertRaises(sqlite3.IntegrityError, msg=values):
+                self.con.execute("INSERT INTO sweep_runs VALUES " + values)
+        self.assertEqual(self.con.execute("SELECT count(*) FROM sweep_runs").fetchone(), (0,))
+
+
+class RolesMigration(unittest.TestCase):
+    def test_transients_of_version_4_move_to_sweep_runs(self):
+        con = database(before="005")
+        add_run(con, 1, "tapsim", 1, "gamma=2;seed=1;taps=8")
+        con.execute("INSERT INTO transients VALUES (1, 3)")
+        with open(os.path.join(SCHEMAS, "007_roles.sql")) as f:
+            con.executescript(f.read())
+        self.assertEqual(con.execute("SELECT * FROM sweep_runs").fetchall(),
+                         [(1, None, None, None, 3)])
+        self.assertEqual(con.execute("SELECT discard, role FROM state_runs").fetchall(),
+                         [(3, None)])
+        self.assertIsNone(con.execute("SELECT name FROM sqlite_schema WHERE name ="
+                                      " 'transients'").fetchone())
 
 
 if __name__ == "__main__":

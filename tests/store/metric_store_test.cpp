@@ -184,7 +184,7 @@ TEST(MetricStore, AVersionOneDatabaseIsMigratedKeepingItsSnapshots) {
     EXPECT_THROW(Database(path, OpenMode::ReadOnly), UsageError);
   }
   Database db(path, OpenMode::ReadWrite);
-  EXPECT_EQ(db.schema_version(), 4);
+  EXPECT_EQ(db.schema_version(), 5);
   MetricStore store(db);
   const auto a = store.ensure_analysis("a", "v").analysis_id;
   EXPECT_EQ(store.pending_snapshots(a, std::nullopt), (std::vector<std::int64_t>{1}));

@@ -127,9 +127,46 @@ Params RunStore::params(std::int64_t run_id) {
 
 void RunStore::set_transient(std::int64_t run_id, std::int64_t discard) {
   Statement st(db_,
-               "INSERT INTO transients (run_id, discard) VALUES (?, ?)"
+               "INSERT INTO sweep_runs (run_id, discard) VALUES (?, ?)"
                " ON CONFLICT (run_id) DO UPDATE SET discard = excluded.discard");
   st.bind(1, run_id).bind(2, discard);
+  st.run();
+}
+
+namespace {
+
+void check_sweep_role(const std::string& sweep, const std::string& role) {
+  if (role != "anneal" && role != "measurement" && role != "reference")
+    usage_error("role '{}': must be anneal, measurement or reference", role);
+  if (sweep.empty()) usage_error("the sweep name must not be empty");
+}
+
+}  // namespace
+
+void RunStore::clear_labels(const std::string& sweep, const std::string& role) {
+  check_sweep_role(sweep, role);
+  Statement st(db_,
+               "UPDATE sweep_runs SET sweep = NULL, role = NULL, stage = NULL"
+               " WHERE sweep = ? AND role = ?");
+  st.bind(1, sweep).bind(2, role);
+  st.run();
+}
+
+void RunStore::set_label(std::int64_t run_id, const std::string& sweep, const std::string& role,
+                         std::optional<std::int64_t> stage) {
+  check_sweep_role(sweep, role);
+  if (role == "anneal" && (!stage || *stage < 1))
+    usage_error("an anneal run needs its stage (>= 1)");
+  if (role != "anneal" && stage) usage_error("only an anneal run has a stage ({} given)", *stage);
+  Statement st(db_,
+               "INSERT INTO sweep_runs (run_id, sweep, role, stage) VALUES (?, ?, ?, ?)"
+               " ON CONFLICT (run_id) DO UPDATE SET sweep = excluded.sweep,"
+               " role = excluded.role, stage = excluded.stage");
+  st.bind(1, run_id).bind(2, sweep).bind(3, role);
+  if (stage)
+    st.bind(4, *stage);
+  else
+    st.bind(4, std::nullopt);
   st.run();
 }
 

@@ -48,8 +48,17 @@ class RunStore {
   void claim(std::int64_t run_id);
   void mark_finished(std::int64_t run_id);
   /// Records the transient of a tapsim run: its snapshots with seq <= discard are not part of its
-  /// state (the `transients` table, schemas/004_states.sql); replaces an earlier value.
+  /// state (sweep_runs.discard, schemas/007_roles.sql); replaces an earlier value.
   void set_transient(std::int64_t run_id, std::int64_t discard);
+  /// Records the sweep of a run and its role in it ('anneal' with its stage >= 1, 'measurement'
+  /// or 'reference' without one; sweep_runs, schemas/007_roles.sql), replacing an earlier sweep,
+  /// role and stage and keeping its transient. Throws UsageError for a role outside those three,
+  /// an empty sweep, or a stage given (or missing) against the role.
+  void set_label(std::int64_t run_id, const std::string& sweep, const std::string& role,
+                 std::optional<std::int64_t> stage);
+  /// Removes the sweep, role and stage of every run labelled `role` in `sweep` (their transients
+  /// stay). Throws UsageError as set_label does for the role and sweep.
+  void clear_labels(const std::string& sweep, const std::string& role);
 
  private:
   Database& db_;
