@@ -22,7 +22,7 @@ std::int64_t pragma(Database& db, const char* name) {
 TEST(Database, NewFileGetsSchemaVersionApplicationIdAndWal) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
-  EXPECT_EQ(pragma(db, "user_version"), 6);  // 001_initial .. 006_import
+  EXPECT_EQ(pragma(db, "user_version"), 7);  // 001_initial .. 007_roles
   EXPECT_EQ(pragma(db, "application_id"), kApplicationId);
   EXPECT_EQ(pragma(db, "foreign_keys"), 1);
   Statement mode(db, "PRAGMA journal_mode");
@@ -105,7 +105,7 @@ TEST(Database, RefusesANewerSchemaAndLeavesTheFileUnchanged) {
   const std::string path = dir.file("new.db");
   {
     Database db(path, OpenMode::ReadWrite);
-    db.exec("PRAGMA user_version = 7");
+    db.exec("PRAGMA user_version = 99");  // newer than any this build knows
     db.exec("PRAGMA wal_checkpoint(TRUNCATE)");
   }
   const std::string before = read_bytes(path);

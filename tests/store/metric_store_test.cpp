@@ -185,7 +185,7 @@ TEST(MetricStore, AVersionOneDatabaseIsMigratedKeepingItsSnapshots) {
     EXPECT_THROW(Database(path, OpenMode::ReadOnly), UsageError);
   }
   Database db(path, OpenMode::ReadWrite);
-  EXPECT_EQ(db.schema_version(), 6);
+  EXPECT_EQ(db.schema_version(), 7);
   MetricStore store(db);
   const auto a = store.ensure_analysis("a", "v").analysis_id;
   // 006 rebuilds `runs`: the run's snapshot survives it, and cascades work again afterwards.

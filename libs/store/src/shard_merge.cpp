@@ -38,7 +38,7 @@ constexpr Table kTables[] = {
     {"runs", Role::Run},
     {"run_params", Role::RunChild},
     {"jamming_probes", Role::RunChild},
-    {"transients", Role::RunChild},
+    {"sweep_runs", Role::RunChild},
     {"snapshots", Role::Snapshot},
     {"particles", Role::SnapshotChild},
     {"contacts", Role::SnapshotChild},
