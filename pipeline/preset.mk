@@ -47,14 +47,12 @@ hash = $(shell printf '%s' '$(1)' | md5sum | cut -c1-10)
 TAPSIM_ARGS := --n $(N) --seed $(SEED) $(if $(NU),--nu $(NU)) $(TAPSIM_OPTS)
 
 # $(call run_tapsim,GAMMA,TAPS,EXTRA ARGS): one tapsim run into the database; the stamp ($@) gets
-# the run id from tapsim's "run N: ..." line. Progress lines go to stderr, labelled by Gamma.
+# the run id, which tapsim prints alone on stdout. Messages go to stderr, labelled by Gamma.
 define run_tapsim
 @mkdir -p $(RUNS)
 $(TAPSIM) --db $(DB) --gamma $(1) --taps $(2) $(TAPSIM_ARGS) $(3) \
-  --progress-every $(PROGRESS_EVERY) 2>&1 >$@.out | sed -u 's/^/  [Gamma $(1)] /'
-@sed 's/^/  [Gamma $(1)] /' $@.out
-@sed -n 's/^run \([0-9][0-9]*\)[: ].*/\1/p' $@.out | head -n 1 > $@.tmp && test -s $@.tmp
-@mv $@.tmp $@
+  --progress-every $(PROGRESS_EVERY) 2>&1 >$@.tmp | sed -u 's/^/  [Gamma $(1)] /'
+@test -s $@.tmp && mv $@.tmp $@
 endef
 
 # The annealing chain: stage k = word k of ANNEAL (GAMMA:TAPS), from the deposit (k = 1) or
@@ -91,10 +89,8 @@ define compress_rule
 $(call compress_stamp,$(1)): | $(COMPRESS)
 	@mkdir -p $(RUNS)
 	$(COMPRESS) --db $(DB) --n $(COMPRESS_N) --phi $(COMPRESS_PHIS) --mode $(COMPRESS_MODE) --seed $(1) \
-	  $(COMPRESS_OPTS) --progress-every $(PROGRESS_EVERY) 2>&1 >$$@.out | sed -u 's/^/  [compress seed $(1)] /'
-	@sed 's/^/  [compress seed $(1)] /' $$@.out
-	@sed -n 's/^run \([0-9][0-9]*\)[: ].*/\1/p' $$@.out | head -n 1 > $$@.tmp && test -s $$@.tmp
-	@mv $$@.tmp $$@
+	  $(COMPRESS_OPTS) --progress-every $(PROGRESS_EVERY) 2>&1 >$$@.tmp | sed -u 's/^/  [compress seed $(1)] /'
+	@test -s $$@.tmp && mv $$@.tmp $$@
 endef
 $(foreach s,$(COMPRESS_SEEDS),$(eval $(call compress_rule,$(s))))
 else

@@ -18,6 +18,7 @@ struct Config {
   std::optional<std::int64_t> resume;
   double progress_every = 5.0;
   bool quiet = false;
+  bool json = false;  ///< --json: what the run found as JSON on stdout instead of its id
 
   // The run's parameters (stored in run_params; equal parameters = the same run).
   std::int64_t n = 1024;                     ///< number of grains (half small, half large)

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gn/app/json.hpp"
+#include "gn/app/output.hpp"
 #include "gn/app/progress.hpp"
 #include "gn/app/run_choice.hpp"
 #include "gn/app/state_rows.hpp"
@@ -97,7 +99,7 @@ class Driver {
   Driver(const Config& config, store::Database& db, std::int64_t run_id)
       : c_(config), db_(db), run_id_(run_id), events_(schedule(config)) {}
 
-  int run() {
+  void run() {
     store::SnapshotStore snaps(db_);
     store::JammingStore jam(db_);
     const auto targets = c_.targets();
@@ -119,8 +121,9 @@ class Driver {
                      last->meta.box_width, true);
       world_->restore_springs(app::contacts_from_rows(last->contacts));
       world_->set_steps(static_cast<std::uint64_t>(last->meta.steps));
-      fmt::print("run {}: resuming after snapshot {} of {} (phi {})\n", run_id_, seq, n_targets,
-                 position);
+      if (!c_.quiet)
+        fmt::print(stderr, "run {}: resuming after snapshot {} of {} (phi {})\n", run_id_, seq,
+                   n_targets, position);
     } else {
       dem::BidisperseParams start;
       start.n = static_cast<int>(c_.n);
@@ -134,7 +137,6 @@ class Driver {
     phi_lo_ = c_.phi_start;
     for (const auto& p : jam.list(run_id_))
       if (p.kind == "grid" && !p.jammed && p.phi <= position) phi_lo_ = std::max(phi_lo_, p.phi);
-    std::fflush(stdout);
 
     const double phi_end = phi_j_ ? targets.back() : c_.phi_max;
     app::Progress progress("compression-steps", compression_steps(c_, position),
@@ -170,15 +172,16 @@ class Driver {
                    snap.meta.phi, *snap.meta.pressure, *snap.meta.z, snap.meta.n_rattlers);
     }
     store::RunStore(db_).mark_finished(run_id_);
+    if (c_.quiet) return;
     if (phi_j_) {
-      fmt::print("run {}: finished, {} snapshots in '{}'; phi_J = {:.5f}\n", run_id_, seq,
+      fmt::print(stderr, "run {}: finished, {} snapshots in '{}'; phi_J = {:.5f}\n", run_id_, seq,
                  c_.db, *phi_j_);
     } else {
-      fmt::print("run {}: finished, {} snapshots in '{}'; no jamming found up to phi {} "
+      fmt::print(stderr,
+                 "run {}: finished, {} snapshots in '{}'; no jamming found up to phi {} "
                  "(phi_J not stored)\n",
                  run_id_, seq, c_.db, c_.phi_max);
     }
-    return 0;
   }
 
  private:
@@ -202,9 +205,9 @@ class Driver {
     jam.set_phi_j(run_id_, j.phi_j());
     tx.commit();
     phi_j_ = j.phi_j();
-    fmt::print("run {}: phi_J = {:.5f} (unjammed at {:.5f}, jammed at {:.5f})\n", run_id_,
-               j.phi_j(), j.phi_lo, j.phi_hi);
-    std::fflush(stdout);
+    if (!c_.quiet)
+      fmt::print(stderr, "run {}: phi_J = {:.5f} (unjammed at {:.5f}, jammed at {:.5f})\n", run_id_,
+                 j.phi_j(), j.phi_lo, j.phi_hi);
   }
 
   const Config& c_;
@@ -216,6 +219,29 @@ class Driver {
   double phi_lo_ = 0.0;
 };
 
+/// {"run_id", "phi_j" (null if no jamming was found), "snapshots": [{"snapshot_id", "seq",
+/// "phi", "pressure", "z", "n_rattlers"}, ...]}, read back from the database.
+std::string run_json(store::Database& db, std::int64_t run_id) {
+  std::string out = fmt::format("{{\"run_id\": {}, \"phi_j\": {}, \"snapshots\": [", run_id,
+                                app::json_number(store::JammingStore(db).phi_j(run_id)));
+  const auto snapshots = store::SnapshotStore(db).list(run_id);
+  for (std::size_t k = 0; k < snapshots.size(); ++k) {
+    const store::SnapshotMeta& m = snapshots[k];
+    fmt::format_to(std::back_inserter(out),
+                   "{}\n  {{\"snapshot_id\": {}, \"seq\": {}, \"phi\": {}, \"pressure\": {}, "
+                   "\"z\": {}, \"n_rattlers\": {}}}",
+                   k == 0 ? "" : ",", m.snapshot_id, m.seq, app::json_number(m.phi),
+                   app::json_number(m.pressure), app::json_number(m.z), m.n_rattlers);
+  }
+  return out + (snapshots.empty() ? "]}\n" : "\n]}\n");
+}
+
+/// Standard output, once the run is finished: its id alone, or with --json what it found.
+int print_result(const Config& config, store::Database& db, std::int64_t run_id) {
+  app::write_stdout(config.json ? run_json(db, run_id) : fmt::format("{}\n", run_id));
+  return 0;
+}
+
 }  // namespace
 
 int run(Config config) {
@@ -224,18 +250,20 @@ int run(Config config) {
   store::RunStore runs(db);
 
   const auto chosen = app::choose_run(runs, "compress", config);
-  if (!chosen) return 0;
-  std::int64_t run_id = *chosen;
+  std::int64_t run_id = chosen.run_id;
+  if (chosen.finished) return print_result(config, db, run_id);
   if (run_id != 0) {
     runs.claim(run_id);
   } else {
     run_id = runs.create("compress", static_cast<std::int64_t>(config.seed),
                          std::string(code_version()), to_params(config));
-    fmt::print("run {}: compress N = {}, ratio {}, mu {}, phi {} ({}), seed {}\n", run_id,
-               config.n, config.ratio, config.world.contact.mu, config.phi, config.mode,
-               config.seed);
+    if (!config.quiet)
+      fmt::print(stderr, "run {}: compress N = {}, ratio {}, mu {}, phi {} ({}), seed {}\n", run_id,
+                 config.n, config.ratio, config.world.contact.mu, config.phi, config.mode,
+                 config.seed);
   }
-  return Driver(config, db, run_id).run();
+  Driver(config, db, run_id).run();
+  return print_result(config, db, run_id);
 }
 
 }  // namespace gn::compress

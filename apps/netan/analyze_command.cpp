@@ -232,7 +232,8 @@ int analyze_command(int argc, char** argv) {
           "Usage: netan analyze --db FILE [--run ID] [--fstar SPEC] [--bin-width W]\n"
           "                     [--contact-region R] [--force-region R] [--jobs N]\n"
           "Analyses every stored snapshot not yet analysed with these parameters and writes the\n"
-          "metric tables (see docs/network.md). Periodic snapshots always use the whole box.\n\n",
+          "metric tables (see docs/network.md). Periodic snapshots always use the whole box.\n"
+          "Nothing on stdout; progress and messages on stderr (-q: only errors).\n\n",
           vm))
     return 0;
 
@@ -264,6 +265,7 @@ int analyze_command(int argc, char** argv) {
   const std::vector<std::int64_t> pending =
       metrics.pending_snapshots(analysis ? analysis->analysis_id : 0, run);
   if (pending.empty()) {
+    if (quiet) return 0;
     if (analysis) {
       fmt::print(stderr, "nothing to do: every snapshot{} already has analysis {} ({})\n",
                  run ? fmt::format(" of run {}", *run) : "", analysis->analysis_id, key);

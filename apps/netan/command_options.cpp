@@ -3,7 +3,9 @@
 
 #include <fmt/format.h>
 
-#include <iostream>
+#include <sstream>
+
+#include "gn/app/output.hpp"
 
 namespace gn::netan {
 
@@ -12,8 +14,9 @@ bool parse_options(int argc, char** argv, const boost::program_options::options_
   namespace po = boost::program_options;
   po::store(po::parse_command_line(argc, argv, opts), vm);
   if (vm.count("help")) {
-    fmt::print("{}", usage);
-    std::cout << opts << '\n';
+    std::ostringstream help;
+    help << usage << opts << '\n';
+    app::write_stdout(help.str());
     return false;
   }
   po::notify(vm);

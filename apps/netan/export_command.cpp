@@ -4,16 +4,17 @@
 //   lammps  PREFIX_grains.dump (dump custom) and PREFIX_contacts.dump (dump local), for OVITO
 // Doubles are written in the shortest form that reads back to the same value.
 #include <fmt/format.h>
-#include <fmt/os.h>
 
 #include <algorithm>
 #include <boost/program_options.hpp>
-#include <iostream>
 #include <map>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "command_options.hpp"
 #include "commands.hpp"
+#include "gn/app/output.hpp"
 #include "gn/core/error.hpp"
 #include "gn/store/database.hpp"
 #include "gn/store/snapshot_store.hpp"
@@ -31,33 +32,17 @@ double box_height(const store::Snapshot& s) {
   return std::max(top, s.meta.column_height.value_or(0.0));
 }
 
-/// An output file; errors name it.
-fmt::ostream open_output(const std::string& path) {
-  try {
-    return fmt::output_file(path);
-  } catch (const std::exception& e) {
-    runtime_error("cannot write '{}': {}", path, e.what());
-  }
+void write_csv_disks(const store::Snapshot& s, app::Output& out) {
+  out.print("id,x,y,r\n");
+  for (const store::ParticleRow& p : s.particles) out.print("{},{},{},{}\n", p.id, p.x, p.y, p.r);
 }
 
-std::vector<std::string> write_csv(const store::Snapshot& s, const std::string& prefix) {
-  const std::string disks = prefix + "_disks.csv", contacts = prefix + "_contacts.csv";
-  {
-    auto out = open_output(disks);
-    out.print("id,x,y,r\n");
-    for (const store::ParticleRow& p : s.particles) out.print("{},{},{},{}\n", p.id, p.x, p.y, p.r);
-  }
-  {
-    auto out = open_output(contacts);
-    out.print("i,j,fn,ft\n");
-    for (const store::ContactRow& c : s.contacts) out.print("{},{},{},{}\n", c.i, c.j, c.fn, c.ft);
-  }
-  return {disks, contacts};
+void write_csv_contacts(const store::Snapshot& s, app::Output& out) {
+  out.print("i,j,fn,ft\n");
+  for (const store::ContactRow& c : s.contacts) out.print("{},{},{},{}\n", c.i, c.j, c.fn, c.ft);
 }
 
-std::vector<std::string> write_extxyz(const store::Snapshot& s, const std::string& prefix) {
-  const std::string path = prefix + ".extxyz";
-  auto out = open_output(path);
+void write_extxyz(const store::Snapshot& s, app::Output& out) {
   // Positions have 3 components (z = 0) because ASE requires it; the lattice's third vector
   // is one grain diameter.
   const bool periodic = s.meta.box_height.has_value();
@@ -72,44 +57,56 @@ std::vector<std::string> write_extxyz(const store::Snapshot& s, const std::strin
     out.print("{} {} {} 0 {} {} {} 0 {} {} 0 {}\n", p.id, p.x, p.y, p.r, p.vx, p.vy, p.fx, p.fy,
               p.omega);
   }
-  return {path};
+}
+
+std::string lammps_bounds(const store::Snapshot& s) {
+  return fmt::format("ITEM: BOX BOUNDS {}\n0 {}\n0 {}\n-0.5 0.5\n",
+                     s.meta.box_height ? "pp pp pp" : "ff ff pp", s.meta.box_width, box_height(s));
 }
 
 /// LAMMPS atom ids start at 1: id = particle_id + 1. Types number the distinct radii, smallest
 /// first (monodisperse: every grain is type 1).
-std::vector<std::string> write_lammps(const store::Snapshot& s, const std::string& prefix) {
-  const std::string grains = prefix + "_grains.dump", contacts = prefix + "_contacts.dump";
+void write_lammps_grains(const store::Snapshot& s, app::Output& out) {
   std::map<double, int> type_of;
   for (const store::ParticleRow& p : s.particles) type_of[p.r] = 0;
   int next = 1;
   for (auto& [r, t] : type_of) t = next++;
-  const std::string bounds =
-      fmt::format("ITEM: BOX BOUNDS {}\n0 {}\n0 {}\n-0.5 0.5\n",
-                  s.meta.box_height ? "pp pp pp" : "ff ff pp", s.meta.box_width, box_height(s));
-  {
-    auto out = open_output(grains);
-    out.print("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\n{}", s.meta.seq, s.particles.size(),
-              bounds);
-    out.print("ITEM: ATOMS id type x y z radius vx vy fx fy\n");
-    for (const store::ParticleRow& p : s.particles) {
-      out.print("{} {} {} {} 0 {} {} {} {} {}\n", p.id + 1, type_of[p.r], p.x, p.y, p.r, p.vx, p.vy,
-                p.fx, p.fy);
-    }
+  out.print("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\n{}", s.meta.seq, s.particles.size(),
+            lammps_bounds(s));
+  out.print("ITEM: ATOMS id type x y z radius vx vy fx fy\n");
+  for (const store::ParticleRow& p : s.particles) {
+    out.print("{} {} {} {} 0 {} {} {} {} {}\n", p.id + 1, type_of[p.r], p.x, p.y, p.r, p.vx, p.vy,
+              p.fx, p.fy);
   }
-  {
-    // dump local entries refer to two atoms: wall contacts (j < 0) have no second atom and are
-    // left out.
-    std::size_t n = 0;
-    for (const store::ContactRow& c : s.contacts) n += c.j >= 0 ? 1 : 0;
-    auto out = open_output(contacts);
-    out.print("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ENTRIES\n{}\n{}", s.meta.seq, n, bounds);
-    out.print("ITEM: ENTRIES c_1[1] c_1[2] c_1[3] c_1[4]\n");
-    for (const store::ContactRow& c : s.contacts) {
-      if (c.j >= 0) out.print("{} {} {} {}\n", c.i + 1, c.j + 1, c.fn, c.ft);
-    }
-  }
-  return {grains, contacts};
 }
+
+void write_lammps_contacts(const store::Snapshot& s, app::Output& out) {
+  // dump local entries refer to two atoms: wall contacts (j < 0) have no second atom and are
+  // left out.
+  std::size_t n = 0;
+  for (const store::ContactRow& c : s.contacts) n += c.j >= 0 ? 1 : 0;
+  out.print("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ENTRIES\n{}\n{}", s.meta.seq, n, lammps_bounds(s));
+  out.print("ITEM: ENTRIES c_1[1] c_1[2] c_1[3] c_1[4]\n");
+  for (const store::ContactRow& c : s.contacts) {
+    if (c.j >= 0) out.print("{} {} {} {}\n", c.i + 1, c.j + 1, c.fn, c.ft);
+  }
+}
+
+/// One file of a format: which table it holds (for --table), its name after the prefix, and
+/// its writer.
+struct Part {
+  std::string_view table;
+  std::string_view suffix;
+  void (*write)(const store::Snapshot&, app::Output&);
+};
+
+const std::map<std::string, std::vector<Part>, std::less<>> kFormats = {
+    {"csv",
+     {{"disks", "_disks.csv", write_csv_disks}, {"contacts", "_contacts.csv", write_csv_contacts}}},
+    {"extxyz", {{"disks", ".extxyz", write_extxyz}}},
+    {"lammps",
+     {{"disks", "_grains.dump", write_lammps_grains},
+      {"contacts", "_contacts.dump", write_lammps_contacts}}}};
 
 }  // namespace
 
@@ -118,35 +115,66 @@ int export_command(int argc, char** argv) {
   std::int64_t snapshot_id = 0;
   std::string format;
   std::string prefix;
+  std::string table;
+  bool quiet = false;
   po::options_description opts("netan export options");
   opts.add_options()("help,h", "show this help and exit")(
       "db", po::value(&db_path)->default_value(db_path), "results database")(
       "snapshot", po::value(&snapshot_id)->required(), "snapshot id")(
       "format", po::value(&format)->required(), "csv, extxyz or lammps")(
-      "output,o", po::value(&prefix), "output file prefix (default: snapshot_ID)");
+      "output,o", po::value(&prefix),
+      "output file prefix (default: snapshot_ID); '-': standard output")(
+      "table", po::value(&table), "disks or contacts: write only that file of csv or lammps")(
+      "quiet,q", po::bool_switch(&quiet), "no 'wrote FILE' messages on stderr");
   po::variables_map vm;
   if (!parse_options(
           argc, argv, opts,
-          "Usage: netan export --db FILE --snapshot ID --format csv|extxyz|lammps [-o PREFIX]\n"
+          "Usage: netan export --db FILE --snapshot ID --format csv|extxyz|lammps [-o PREFIX|-]\n"
+          "                    [--table disks|contacts] [-q]\n"
           "  csv:    PREFIX_disks.csv (id,x,y,r), PREFIX_contacts.csv (i,j,fn,ft; j < 0 a wall:\n"
           "          -1 floor, -2 left, -3 right), readable by netan file\n"
           "  extxyz: PREFIX.extxyz (extended XYZ, z = 0)\n"
           "  lammps: PREFIX_grains.dump (dump custom: id type x y z radius vx vy fx fy, ids from "
           "1)\n"
           "          and PREFIX_contacts.dump (dump local: i j fn ft, grain pairs only), e.g. for\n"
-          "          OVITO's bond import\n\n",
+          "          OVITO's bond import\n"
+          "  -o - writes one file on standard output: extxyz, or one file of csv or lammps\n"
+          "  chosen with --table disks|contacts (disks: the disks or grains file); without\n"
+          "  --table the two-file formats refuse -o - (exit 2). Files are replaced whole: a\n"
+          "  failed export leaves no partial file.\n\n",
           vm))
     return 0;
-  using Writer = std::vector<std::string> (*)(const store::Snapshot&, const std::string&);
-  const std::map<std::string, Writer> writers = {
-      {"csv", write_csv}, {"extxyz", write_extxyz}, {"lammps", write_lammps}};
-  const auto writer = writers.find(format);
-  if (writer == writers.end()) usage_error("--format '{}': expected csv, extxyz or lammps", format);
+  const auto found = kFormats.find(format);
+  if (found == kFormats.end()) usage_error("--format '{}': expected csv, extxyz or lammps", format);
+  std::vector<Part> parts = found->second;
+  if (vm.count("table")) {
+    if (table != "disks" && table != "contacts")
+      usage_error("--table '{}': expected disks or contacts", table);
+    std::erase_if(parts, [&](const Part& p) { return p.table != table; });
+    if (parts.empty()) usage_error("--table {}: --format {} has no {} file", table, format, table);
+  }
+  const bool to_stdout = app::is_std_stream(prefix);
+  if (to_stdout && parts.size() > 1)
+    usage_error(
+        "-o -: --format {} is two files (disks and contacts); standard output holds one, "
+        "so choose it with --table disks or --table contacts",
+        format);
   if (prefix.empty()) prefix = fmt::format("snapshot_{}", snapshot_id);
 
   store::Database db(db_path, store::OpenMode::ReadOnly);
   const store::Snapshot s = store::SnapshotStore(db).read(snapshot_id);
-  for (const std::string& path : writer->second(s, prefix)) fmt::print(stderr, "wrote {}\n", path);
+  // Every file is complete on the disk before any replaces its old version: a failure leaves
+  // none of them changed.
+  std::vector<app::Output> outputs;
+  for (const Part& part : parts) {
+    outputs.emplace_back(to_stdout ? prefix : fmt::format("{}{}", prefix, part.suffix));
+    part.write(s, outputs.back());
+    outputs.back().close();
+  }
+  for (app::Output& out : outputs) {
+    out.commit();
+    if (!quiet && !out.is_stdout()) fmt::print(stderr, "wrote {}\n", out.name());
+  }
   return 0;
 }
 

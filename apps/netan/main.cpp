@@ -1,37 +1,43 @@
 // netan: contact- and force-network analysis of packings. Dispatches to the subcommands.
 #include <fmt/format.h>
 
+#include <cstdio>
+#include <iterator>
 #include <string>
 #include <string_view>
 
 #include "commands.hpp"
 #include "gn/app/main_wrapper.hpp"
+#include "gn/app/output.hpp"
 #include "gn/core/error.hpp"
 #include "gn/core/version.hpp"
 
 namespace {
 
-void print_usage() {
-  fmt::print(
+std::string usage() {
+  std::string out =
       "Usage: netan COMMAND [options]   (netan COMMAND --help for its options)\n\n"
-      "Commands:\n");
+      "Commands:\n";
   for (const gn::netan::Command& c : gn::netan::kCommands) {
-    fmt::print("  {:<10} {}\n", c.name, c.summary);
+    fmt::format_to(std::back_inserter(out), "  {:<10} {}\n", c.name, c.summary);
   }
+  return out +
+         "\nOutput: data only on stdout, in the format each command states; messages on stderr.\n"
+         "'-' is standard input or output wherever a file is read or written.\n";
 }
 
 int netan_main(int argc, char** argv) {
   if (argc < 2) {
-    print_usage();
+    std::fputs(usage().c_str(), stderr);
     gn::usage_error("missing command");
   }
   const std::string_view name = argv[1];
   if (name == "--help" || name == "-h" || name == "help") {
-    print_usage();
+    gn::app::write_stdout(usage());
     return 0;
   }
   if (name == "--version") {
-    fmt::print("netan {}\n", gn::code_version());
+    gn::app::write_stdout(fmt::format("netan {}\n", gn::code_version()));
     return 0;
   }
   for (const gn::netan::Command& c : gn::netan::kCommands) {

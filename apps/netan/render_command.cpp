@@ -6,7 +6,6 @@
 // The whole packing is drawn, <F_n> is over all its grain-grain contacts. y points up (SVG's
 // y points down, so every y is flipped).
 #include <fmt/format.h>
-#include <fmt/os.h>
 
 #include <algorithm>
 #include <array>
@@ -17,6 +16,7 @@
 
 #include "command_options.hpp"
 #include "commands.hpp"
+#include "gn/app/output.hpp"
 #include "gn/core/error.hpp"
 #include "gn/network/force_networks.hpp"
 #include "gn/network/graph.hpp"
@@ -152,18 +152,22 @@ int render_command(int argc, char** argv) {
   std::int64_t snapshot_id = 0;
   double fstar = 0.0;
   std::string output;
+  bool quiet = false;
   po::options_description opts("netan render options");
   opts.add_options()("help,h", "show this help and exit")(
       "db", po::value(&db_path)->default_value(db_path), "results database")(
       "snapshot", po::value(&snapshot_id)->required(), "snapshot id")(
       "fstar", po::value(&fstar), "also draw the force network F_n > f* <F_n>")(
-      "output,o", po::value(&output), "SVG file (default: snapshot_ID.svg)");
+      "output,o", po::value(&output), "SVG file (default: snapshot_ID.svg); '-': standard output")(
+      "quiet,q", po::bool_switch(&quiet), "no 'wrote FILE' message on stderr");
   po::variables_map vm;
   if (!parse_options(
           argc, argv, opts,
-          "Usage: netan render --db FILE --snapshot ID [--fstar X] [-o FILE.svg]\n"
+          "Usage: netan render --db FILE --snapshot ID [--fstar X] [-o FILE.svg|-] [-q]\n"
           "Draws the packing (the paper's Fig. 2): grains, contact network (edge width "
-          "proportional\nto F_n), polygons shaded by size, and with --fstar the force network.\n\n",
+          "proportional\nto F_n), polygons shaded by size, and with --fstar the force network.\n"
+          "The SVG replaces the file whole (a failed render leaves no partial file); -o - writes\n"
+          "it on standard output.\n\n",
           vm))
     return 0;
   std::optional<double> threshold;
@@ -176,13 +180,10 @@ int render_command(int argc, char** argv) {
 
   store::Database db(db_path, store::OpenMode::ReadOnly);
   const store::Snapshot s = store::SnapshotStore(db).read(snapshot_id);
-  const std::string svg = render_svg(s, threshold);
-  try {
-    fmt::output_file(output).print("{}", svg);
-  } catch (const std::exception& e) {
-    runtime_error("cannot write '{}': {}", output, e.what());
-  }
-  fmt::print(stderr, "wrote {}\n", output);
+  app::Output out(output);
+  out.write(render_svg(s, threshold));
+  out.commit();
+  if (!quiet && !out.is_stdout()) fmt::print(stderr, "wrote {}\n", out.name());
   return 0;
 }
 

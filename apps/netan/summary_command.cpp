@@ -5,20 +5,23 @@
 // statistics are computed here with a two-pass variance rather than in SQL (the state_summary
 // view gives sums of squares, which lose digits, and SQLite builds need not have sqrt()).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <array>
 #include <boost/program_options.hpp>
 #include <cmath>
-#include <iostream>
 #include <limits>
 #include <map>
 #include <optional>
 #include <string>
 #include <tuple>
+#include <variant>
 #include <vector>
 
 #include "command_options.hpp"
 #include "commands.hpp"
+#include "gn/app/json.hpp"
+#include "gn/app/output.hpp"
 #include "gn/core/error.hpp"
 #include "gn/store/database.hpp"
 #include "gn/store/metric_store.hpp"
@@ -117,43 +120,89 @@ std::map<StateKey, State> collect_states(store::Database& db, std::int64_t analy
   return states;
 }
 
-std::string csv_number(double v) { return std::isnan(v) ? std::string() : fmt::format("{}", v); }
+/// One field of a state's row: a column of --csv and a key of --json.
+struct Cell {
+  std::string name;
+  std::variant<double, std::string> value;  ///< NaN: undefined (empty in CSV, null in JSON)
+};
 
-void print_csv(std::int64_t analysis_id, const std::map<StateKey, State>& states) {
-  std::string header = "analysis_id,run_id,tool,gamma,state_seq,n,first_seq,last_seq";
-  for (const Quantity& q : kQuantities) header += fmt::format(",{0}_mean,{0}_ci", q.column);
-  fmt::print("{}\n", header);
+/// A state's row; its names (also of an empty state) are the CSV header.
+std::vector<Cell> state_cells(std::int64_t analysis_id, const StateKey& key, const State& s) {
+  std::vector<Cell> row = {
+      {"analysis_id", static_cast<double>(analysis_id)},
+      {"run_id", static_cast<double>(key.run_id)},
+      {"tool", s.tool},
+      {"gamma", key.gamma},
+      {"state_seq", key.state_seq < 0 ? std::numeric_limits<double>::quiet_NaN()
+                                      : static_cast<double>(key.state_seq)},
+      {"n", static_cast<double>(s.values[0].size())},
+      {"first_seq", static_cast<double>(s.first_seq)},
+      {"last_seq", static_cast<double>(s.last_seq)}};
+  for (std::size_t q = 0; q < kQuantities.size(); ++q) {
+    const Stat st = stat_of(s.values[q]);
+    row.push_back({fmt::format("{}_mean", kQuantities[q].column), st.mean});
+    row.push_back({fmt::format("{}_ci", kQuantities[q].column), st.ci});
+  }
+  return row;
+}
+
+std::string csv_value(const Cell& c) {
+  if (const auto* text = std::get_if<std::string>(&c.value)) return *text;
+  const double v = std::get<double>(c.value);
+  return std::isnan(v) ? std::string() : fmt::format("{}", v);
+}
+
+std::string json_value(const Cell& c) {
+  if (const auto* text = std::get_if<std::string>(&c.value)) return app::json_string(*text);
+  return app::json_number(std::get<double>(c.value));
+}
+
+/// A header line, then one line per state.
+void print_csv(app::Output& out, std::int64_t analysis_id,
+               const std::map<StateKey, State>& states) {
+  std::vector<std::string> header;
+  for (const Cell& c : state_cells(analysis_id, {}, {})) header.push_back(c.name);
+  out.print("{}\n", fmt::join(header, ","));
   for (const auto& [key, s] : states) {
-    std::string line =
-        fmt::format("{},{},{},{},{},{},{},{}", analysis_id, key.run_id, s.tool, key.gamma,
-                    key.state_seq < 0 ? "" : fmt::format("{}", key.state_seq), s.values[0].size(),
-                    s.first_seq, s.last_seq);
-    for (const auto& v : s.values) {
-      const Stat st = stat_of(v);
-      line += fmt::format(",{},{}", csv_number(st.mean), csv_number(st.ci));
-    }
-    fmt::print("{}\n", line);
+    std::vector<std::string> line;
+    for (const Cell& c : state_cells(analysis_id, key, s)) line.push_back(csv_value(c));
+    out.print("{}\n", fmt::join(line, ","));
   }
 }
 
-void print_table(const store::AnalysisRecord& analysis, const std::string& transient,
-                 const std::map<StateKey, State>& states) {
-  fmt::print("analysis {}: {}\nsteady state: {}; mean ± 95% CI (1.96 s/sqrt(n))\n",
-             analysis.analysis_id, analysis.params, transient);
+/// An array of one object per state, with the CSV's columns as keys.
+void print_json(app::Output& out, std::int64_t analysis_id,
+                const std::map<StateKey, State>& states) {
+  out.write("[");
+  const char* separator = "";
+  for (const auto& [key, s] : states) {
+    std::vector<std::string> fields;
+    for (const Cell& c : state_cells(analysis_id, key, s))
+      fields.push_back(fmt::format("{}: {}", app::json_string(c.name), json_value(c)));
+    out.print("{}\n  {{{}}}", separator, fmt::join(fields, ", "));
+    separator = ",";
+  }
+  out.write(states.empty() ? "]\n" : "\n]\n");
+}
+
+void print_table(app::Output& out, const store::AnalysisRecord& analysis,
+                 const std::string& transient, const std::map<StateKey, State>& states) {
+  out.print("analysis {}: {}\nsteady state: {}; mean ± 95% CI (1.96 s/sqrt(n))\n",
+            analysis.analysis_id, analysis.params, transient);
   for (const auto& [key, s] : states) {
     // A compress state is one snapshot, named by its phi; a tapsim state by its Gamma.
     const std::string state = key.state_seq < 0
                                   ? fmt::format("Gamma = {}", key.gamma)
                                   : fmt::format("phi = {:.6g}  seq {}", s.values[0].front(),
                                                 key.state_seq);
-    fmt::print("\nrun {} ({})  {}  n = {} (seq {}..{})\n", key.run_id, s.tool, state,
-               s.values[0].size(), s.first_seq, s.last_seq);
+    out.print("\nrun {} ({})  {}  n = {} (seq {}..{})\n", key.run_id, s.tool, state,
+              s.values[0].size(), s.first_seq, s.last_seq);
     for (std::size_t q = 0; q < kQuantities.size(); ++q) {
       const Stat st = stat_of(s.values[q]);
-      fmt::print("  {:<12} {:>12.6g} ± {:<10.3g}\n", kQuantities[q].label, st.mean, st.ci);
+      out.print("  {:<12} {:>12.6g} ± {:<10.3g}\n", kQuantities[q].label, st.mean, st.ci);
     }
   }
-  if (states.empty()) fmt::print("\nno analysed snapshots after the transient\n");
+  if (states.empty()) out.print("\nno analysed snapshots after the transient\n");
 }
 
 }  // namespace
@@ -170,17 +219,23 @@ int summary_command(int argc, char** argv) {
       "discard", po::value(&discard), "skip the first K taps of each run (the transient)")(
       "discard-fraction", po::value(&transient.fraction)->default_value(transient.fraction),
       "skip this fraction of each run's taps (ignored with --discard)")(
-      "csv", "CSV with a header instead of a table");
+      "csv", "CSV with a header instead of a table")(
+      "json",
+      "a JSON array of one object per state (the CSV's columns as keys) instead of a table");
   po::variables_map vm;
   if (!parse_options(
           argc, argv, opts,
           "Usage: netan summary --db FILE [--analysis ID] [--discard K | --discard-fraction F] "
-          "[--csv]\n"
+          "[--csv | --json]\n"
           "Per state (run and Gamma) over the snapshots after the transient: n, mean and 95%\n"
           "confidence interval of phi, <k>, <l>, D, polygon counts (full contact network) and\n"
-          "the trace of Sigma. The deposit (seq 0) is never counted.\n\n",
+          "the trace of Sigma. The deposit (seq 0) is never counted. On stdout: a table, or with\n"
+          "--csv a header line and one line per state, or with --json a JSON array of one\n"
+          "object per state with the CSV's columns as keys (an undefined CI, n < 2: empty in\n"
+          "CSV, null in JSON).\n\n",
           vm))
     return 0;
+  if (vm.count("csv") && vm.count("json")) usage_error("--csv and --json exclude each other");
   if (vm.count("discard") && !vm["discard-fraction"].defaulted())
     usage_error("--discard and --discard-fraction exclude each other");
   if (vm.count("discard")) {
@@ -202,15 +257,19 @@ int summary_command(int argc, char** argv) {
     analysis = all.back();
   }
   const auto states = collect_states(db, analysis->analysis_id, transient);
+  app::Output out("-");
   if (vm.count("csv")) {
-    print_csv(analysis->analysis_id, states);
+    print_csv(out, analysis->analysis_id, states);
+  } else if (vm.count("json")) {
+    print_json(out, analysis->analysis_id, states);
   } else {
-    print_table(*analysis,
+    print_table(out, *analysis,
                 transient.discard
                     ? fmt::format("taps after the first {}", *transient.discard)
                     : fmt::format("seq > floor({} x last seq) of each run", transient.fraction),
                 states);
   }
+  out.close();
   return 0;
 }
 

@@ -13,7 +13,10 @@ constexpr gn::app::ToolText kText{
     "Usage: tapsim [--db FILE] --gamma G --taps T [options]\n"
     "Simulates a 2D bed of disks tapped with half-sine pulses and stores every\n"
     "equilibrium packing (seq 0: the deposit, seq k: after tap k). Running the same\n"
-    "command again resumes an unfinished run; a finished run is not redone.\n"};
+    "command again resumes an unfinished run; a finished run is not redone.\n"
+    "Output: once the run is finished (created, resumed or found finished), its id alone on\n"
+    "stdout (one line), e.g. id=$(tapsim ...); messages and progress on stderr (-q: only\n"
+    "warnings and errors). Exit: 0 done, 1 runtime failure, 2 bad usage or input.\n"};
 
 int tapsim_main(int argc, char** argv) {
   gn::tapsim::Config config;

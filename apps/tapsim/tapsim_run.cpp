@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "gn/app/output.hpp"
 #include "gn/app/progress.hpp"
 #include "gn/app/run_choice.hpp"
 #include "gn/app/state_rows.hpp"
@@ -99,8 +100,14 @@ int run(Config config) {
   store::SnapshotStore snaps(db);
 
   const auto chosen = app::choose_run(runs, "tapsim", config);
-  if (!chosen) return 0;
-  std::int64_t run_id = *chosen;
+  std::int64_t run_id = chosen.run_id;
+  // Standard output: the run id alone, once its snapshots are all stored (so that
+  // `tapsim ... | xargs netan analyze --run` sees a complete run); messages on stderr.
+  const auto print_id = [&] { app::write_stdout(fmt::format("{}\n", run_id)); };
+  if (chosen.finished) {
+    print_id();
+    return 0;
+  }
   std::optional<store::Snapshot> start;
   if (config.init_run != 0) start = initial_packing(config, runs, snaps);
 
@@ -112,19 +119,20 @@ int run(Config config) {
     if (last) {
       seq = last->meta.seq;
       world.emplace(world_from(config, *last, static_cast<std::uint64_t>(last->meta.steps)));
-      fmt::print("run {}: resuming after snapshot {} of {}\n", run_id, seq, config.taps);
-    } else {
-      fmt::print("run {}: resuming (no snapshot stored yet)\n", run_id);
+      if (!config.quiet)
+        fmt::print(stderr, "run {}: resuming after snapshot {} of {}\n", run_id, seq, config.taps);
+    } else if (!config.quiet) {
+      fmt::print(stderr, "run {}: resuming (no snapshot stored yet)\n", run_id);
     }
   } else {
     run_id = runs.create("tapsim", static_cast<std::int64_t>(config.seed),
                          std::string(code_version()), to_params(config));
-    fmt::print("run {}: Gamma = {}, {} taps, N = {}, {}\n", run_id, config.tap.gamma, config.taps,
-               config.n,
-               start ? fmt::format("from the last snapshot of run {}", config.init_run)
-                     : fmt::format("seed {}", config.seed));
+    if (!config.quiet)
+      fmt::print(stderr, "run {}: Gamma = {}, {} taps, N = {}, {}\n", run_id, config.tap.gamma,
+                 config.taps, config.n,
+                 start ? fmt::format("from the last snapshot of run {}", config.init_run)
+                       : fmt::format("seed {}", config.seed));
   }
-  std::fflush(stdout);
 
   dem::EquilibriumDetector detector(config.equilibrium);
   if (!world) {
@@ -173,7 +181,9 @@ int run(Config config) {
     write_snapshot(snaps, snap, seq == config.taps);
     progress.update(seq, fmt::format("phi {:.4f}  relax {:.1f}", snap.meta.phi, relax.relax_time));
   }
-  fmt::print("run {}: finished, {} snapshots in '{}'\n", run_id, seq + 1, config.db);
+  if (!config.quiet)
+    fmt::print(stderr, "run {}: finished, {} snapshots in '{}'\n", run_id, seq + 1, config.db);
+  print_id();
   return 0;
 }
 

@@ -10,3 +10,7 @@ gn_add_test(compress_cli_test SOURCES compress_cli_test.cpp LIBS gn::store fmt::
 target_compile_definitions(compress_cli_test PRIVATE GN_COMPRESS="$<TARGET_FILE:compress>"
   GN_NETAN="$<TARGET_FILE:netan>")
 add_dependencies(compress_cli_test compress netan)
+gn_add_test(shell_test SOURCES shell_test.cpp LIBS gn::store fmt::fmt)
+target_compile_definitions(shell_test PRIVATE GN_TAPSIM="$<TARGET_FILE:tapsim>"
+  GN_NETAN="$<TARGET_FILE:netan>")
+add_dependencies(shell_test tapsim netan)

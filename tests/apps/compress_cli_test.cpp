@@ -116,11 +116,27 @@ TEST(Compress, HelpAndVersionExitZero) {
 TEST(Compress, StoresEachRequestedPhiTheJammingPointAndAnalysablePeriodicPackings) {
   TempDir dir;
   const std::string path = dir.file("c.db");
-  const auto r = run_process(compress(path, {"--phi", "0.86,0.80", "--mu", "0"}), dir.file("run"));
+  const auto r =
+      run_process(compress(path, {"--phi", "0.86,0.80", "--mu", "0", "--json"}), dir.file("run"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("phi_J = "), std::string::npos) << r.out;
+  EXPECT_EQ(r.err, "");  // -q: no messages
   {
     store::Database db(path, store::OpenMode::ReadOnly);
+    // --json on stdout: the run, phi_J and each snapshot's phi and pressure, as stored (the
+    // shortest round-trip form: the same doubles).
+    EXPECT_EQ(r.out.rfind(fmt::format("{{\"run_id\": 1, \"phi_j\": {}, \"snapshots\": [\n",
+                                      query_double(db, "SELECT phi_j FROM runs")),
+                          0),
+              0u)
+        << r.out;
+    for (const int seq : {1, 2}) {
+      const std::string row = fmt::format(
+          "\"seq\": {}, \"phi\": {}, \"pressure\": {}, ", seq,
+          query_double(db, fmt::format("SELECT phi FROM snapshots WHERE seq = {}", seq)),
+          query_double(db, fmt::format("SELECT pressure FROM snapshots WHERE seq = {}", seq)));
+      EXPECT_NE(r.out.find(row), std::string::npos) << row << " in " << r.out;
+    }
+    EXPECT_EQ(r.out.substr(r.out.size() - 3), "]}\n");
     EXPECT_EQ(query_int(db, "SELECT count(*) FROM runs WHERE tool = 'compress' AND status ="
                             " 'finished'"),
               1);
@@ -187,17 +203,18 @@ TEST(Compress, ResumeAfterAKillReproducesTheUninterruptedRunExactly) {
   EXPECT_LT(stored_snapshots(cut), 7);
   const auto resumed = run_process(compress(cut, params), dir.file("cut2"));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_NE(resumed.out.find("resuming after snapshot"), std::string::npos) << resumed.out;
+  EXPECT_EQ(resumed.out, "1\n");  // the run id alone
   expect_identical(dump(whole), dump(cut));
 
   // The finished run is reported and not redone, with the same parameters or by id.
   const std::string before = gn::testing::read_bytes(cut);
   const auto again = run_process(compress(cut, params), dir.file("cut3"));
   EXPECT_EQ(again.exit_code, 0);
-  EXPECT_NE(again.out.find("already finished"), std::string::npos) << again.out;
+  EXPECT_EQ(again.out, "1\n");
   const auto by_id = run_process({GN_COMPRESS, "--db", cut, "--resume", "1"}, dir.file("cut4"));
   EXPECT_EQ(by_id.exit_code, 0);
-  EXPECT_NE(by_id.out.find("already finished"), std::string::npos) << by_id.out;
+  EXPECT_EQ(by_id.out, "1\n");
+  EXPECT_NE(by_id.err.find("already finished"), std::string::npos) << by_id.err;
   EXPECT_EQ(stored_snapshots(cut), 7);
 }
 

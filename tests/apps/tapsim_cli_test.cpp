@@ -146,14 +146,15 @@ TEST(Tapsim, ResumeAfterAKillReproducesTheUninterruptedRunExactly) {
   EXPECT_LT(stored, 31);
   const auto resumed = run_process(tapsim(cut, params), dir.file("cut2"));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_NE(resumed.out.find("resuming after snapshot"), std::string::npos) << resumed.out;
+  EXPECT_EQ(resumed.out, "1\n");  // the run id alone
+  EXPECT_EQ(resumed.err, "");     // -q: no messages
   expect_identical(dump(whole), dump(cut));
 
   // The finished run is reported and not redone.
   const std::string before = bytes_of(cut);
   const auto again = run_process(tapsim(cut, params), dir.file("cut3"));
   EXPECT_EQ(again.exit_code, 0);
-  EXPECT_NE(again.out.find("already finished"), std::string::npos) << again.out;
+  EXPECT_EQ(again.out, "1\n");
   EXPECT_EQ(stored_snapshots(cut), 31);
 }
 
@@ -208,7 +209,7 @@ TEST(Tapsim, PolydisperseRunStoresItsRadiiAndTheParameterOnlyWhenSet) {
   const auto r = run_process(tapsim(db, {"--gamma", "2", "--taps", "1", "--polydispersity", "0.1"}),
                              dir.file("b"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("run 2:"), std::string::npos) << r.out;  // a different run from run 1
+  EXPECT_EQ(r.out, "2\n");  // a different run from run 1
   store::Database check(db, store::OpenMode::ReadOnly);
   store::Statement param(check, "SELECT run_id, value FROM run_params WHERE name = 'polydispersity'");
   ASSERT_TRUE(param.step());
@@ -237,9 +238,7 @@ TEST(Tapsim, InitRunStartsFromTheLastSnapshotOfAnotherRunAndStoresIt) {
   const auto r =
       run_process(tapsim(db, {"--gamma", "2", "--taps", "3", "--init-run", "1"}), dir.file("b"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("run 2: Gamma = 2, 3 taps, N = 24, from the last snapshot of run 1"),
-            std::string::npos)
-      << r.out;
+  EXPECT_EQ(r.out, "2\n");
   store::Database check(db, store::OpenMode::ReadOnly);
   store::Statement param(check,
                          "SELECT value FROM run_params WHERE run_id = 2 AND name = 'init-run'");
@@ -288,12 +287,12 @@ TEST(Tapsim, InitRunResumesBitExactlyAndIsPartOfTheRunsIdentity) {
   }
   const auto resumed = run_process(tapsim(cut, params), dir.file("c3"));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_NE(resumed.out.find("run 2: resuming after snapshot"), std::string::npos) << resumed.out;
+  EXPECT_EQ(resumed.out, "2\n");
   expect_identical(dump(whole), dump(cut));
   // The same Gamma and taps from a deposit is another run.
   const auto other = run_process(tapsim(cut, {"--gamma", "3", "--taps", "1"}), dir.file("c4"));
   EXPECT_EQ(other.exit_code, 0);
-  EXPECT_NE(other.out.find("run 3:"), std::string::npos) << other.out;
+  EXPECT_EQ(other.out, "3\n");
 }
 
 TEST(Tapsim, InitRunRefusesAnUnfinishedRunWithoutTouchingTheDatabase) {

@@ -4,8 +4,9 @@
 #include <fmt/format.h>
 
 #include <fstream>
-#include <iostream>
+#include <sstream>
 
+#include "gn/app/output.hpp"
 #include "gn/core/error.hpp"
 #include "gn/core/version.hpp"
 
@@ -18,26 +19,29 @@ bool parse_command_line(int argc, char** argv, const ToolText& tool, SharedOptio
                         const po::options_description& params, po::variables_map& vm) {
   std::int64_t resume = 0;
   po::options_description general(fmt::format("{} options", tool.name));
-  general.add_options()("help,h", "show this help and exit")("version",
-                                                            "show the version and exit")(
-      "db", po::value(&shared.db)->default_value(shared.db), "results database (SQLite)")(
+  general.add_options()("help,h", "show this help and exit")(
+      "version", "show the version and exit")("db", po::value(&shared.db)->default_value(shared.db),
+                                              "results database (SQLite)")(
       "config", po::value<std::string>(), "read options from FILE (name = value lines)")(
       "resume", po::value(&resume), "resume the unfinished run RUN_ID with its stored parameters")(
       "progress-every", po::value(&shared.progress_every)->default_value(shared.progress_every),
-      "seconds between progress lines on stderr")("quiet,q", po::bool_switch(&shared.quiet),
-                                                  "no progress lines");
+      "seconds between progress lines on stderr")(
+      "quiet,q", po::bool_switch(&shared.quiet),
+      "no progress or other messages on stderr (warnings and errors still); the data on stdout "
+      "is unchanged");
   for (const auto& option : extra.options()) general.add(option);
   po::options_description all;
   all.add(general).add(params);
 
   po::store(po::parse_command_line(argc, argv, all), vm);
   if (vm.count("help")) {
-    fmt::print("{}\n", tool.usage);
-    std::cout << all << '\n';
+    std::ostringstream help;
+    help << tool.usage << '\n' << all << '\n';
+    write_stdout(help.str());
     return false;
   }
   if (vm.count("version")) {
-    fmt::print("{} {}\n", tool.name, code_version());
+    write_stdout(fmt::format("{} {}\n", tool.name, code_version()));
     return false;
   }
   if (vm.count("config")) {

@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include <cstdint>
-#include <optional>
 #include <string>
 
 #include "gn/core/error.hpp"
@@ -13,33 +12,42 @@
 
 namespace gn::app {
 
+/// The run a tool works on: `run_id` 0 is a new run; `finished` means there is nothing to do.
+struct RunChoice {
+  std::int64_t run_id = 0;
+  bool finished = false;
+};
+
 /// With --resume ID: that run of `tool`, whose stored parameters replace the run parameters of
 /// `config` (then validated again). Otherwise: the run of `tool` with the parameters of
-/// `config`, or 0 if there is none (a new run). Returns nullopt, having said so on stdout, when
-/// the run is already finished: the tool has nothing to do. `Config` has validate(), db and
-/// resume, and its namespace the to_params and from_params of the tool.
+/// `config`, or 0 if there is none (a new run). A run already finished is reported on stderr
+/// (unless config.quiet) and returned with `finished`: the tool prints its id and is done.
+/// `Config` has validate(), db, quiet and resume, and its namespace the to_params and
+/// from_params of the tool.
 template <typename Config>
-std::optional<std::int64_t> choose_run(store::RunStore& runs, const std::string& tool,
-                                       Config& config) {
+RunChoice choose_run(store::RunStore& runs, const std::string& tool, Config& config) {
   if (config.resume) {
     const auto found = runs.get(*config.resume);
     if (!found || found->tool != tool)
       usage_error("database '{}' has no {} run {}", config.db, tool, *config.resume);
     if (found->status == "finished") {
-      fmt::print("run {} is already finished; nothing to do\n", found->run_id);
-      return std::nullopt;
+      if (!config.quiet)
+        fmt::print(stderr, "run {} is already finished; nothing to do\n", found->run_id);
+      return {found->run_id, true};
     }
     from_params(config, runs.params(found->run_id));
     config.validate();
-    return found->run_id;
+    return {found->run_id, false};
   }
   const auto found = runs.find(tool, to_params(config));
   if (found && found->status == "finished") {
-    fmt::print("run {} with these parameters is already finished in '{}'; nothing to do\n",
-               found->run_id, config.db);
-    return std::nullopt;
+    if (!config.quiet)
+      fmt::print(stderr,
+                 "run {} with these parameters is already finished in '{}'; nothing to do\n",
+                 found->run_id, config.db);
+    return {found->run_id, true};
   }
-  return found ? found->run_id : 0;
+  return {found ? found->run_id : 0, false};
 }
 
 }  // namespace gn::app
