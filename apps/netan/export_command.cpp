@@ -166,6 +166,7 @@ int export_command(int argc, char** argv) {
   // Every file is complete on the disk before any replaces its old version: a failure leaves
   // none of them changed.
   std::vector<app::Output> outputs;
+  outputs.reserve(parts.size());
   for (const Part& part : parts) {
     outputs.emplace_back(to_stdout ? prefix : fmt::format("{}{}", prefix, part.suffix));
     part.write(s, outputs.back());
