@@ -53,13 +53,11 @@ hash = $(shell printf '%s' '$(1)' | md5sum | cut -c1-10)
 TAPSIM_ARGS := --n $(N) --seed $(SEED) $(if $(NU),--nu $(NU)) $(TAPSIM_OPTS)
 
 # $(call run_tool,LABEL,COMMAND): one tapsim or compress run into the database; the stamp ($@)
-# gets the run id from the tool's "run N: ..." line. Progress lines go to stderr, labelled.
+# gets the run id, which the tool prints alone on stdout. Messages go to stderr, labelled.
 define run_tool
 @mkdir -p $(RUNS)
-$(2) --progress-every $(PROGRESS_EVERY) 2>&1 >$@.out | sed -u 's/^/  [$(1)] /'
-@sed 's/^/  [$(1)] /' $@.out
-@sed -n 's/^run \([0-9][0-9]*\)[: ].*/\1/p' $@.out | head -n 1 > $@.tmp && test -s $@.tmp
-@mv $@.tmp $@
+$(2) --progress-every $(PROGRESS_EVERY) 2>&1 >$@.tmp | sed -u 's/^/  [$(1)] /'
+@test -s $@.tmp && mv $@.tmp $@
 endef
 # $(call run_tapsim,GAMMA,TAPS,EXTRA ARGS)
 run_tapsim = $(call run_tool,Gamma $(1),$(TAPSIM) --db $(DB) --gamma $(1) --taps $(2) $(TAPSIM_ARGS) $(3))

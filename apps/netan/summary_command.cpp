@@ -5,17 +5,22 @@
 // the pipeline's SQL, its report and users' queries read too; this command only selects an analysis
 // and prints the view's rows.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <array>
 #include <boost/program_options.hpp>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "command_options.hpp"
 #include "commands.hpp"
+#include "gn/app/json.hpp"
+#include "gn/app/output.hpp"
 #include "gn/core/error.hpp"
 #include "gn/store/database.hpp"
 #include "gn/store/metric_store.hpp"
@@ -101,43 +106,103 @@ std::vector<StateRow> read_states(store::Database& db, std::int64_t analysis_id,
   return rows;
 }
 
-void print_csv(std::int64_t analysis_id, const std::vector<StateRow>& states) {
-  std::string header = fmt::format("analysis_id,{}", kStateColumns);
-  std::erase(header, ' ');
-  for (const Quantity& q : kQuantities) header += fmt::format(",{0}_mean,{0}_ci", q.column);
-  fmt::print("{}\n", header);
+/// One field of a state's row: a column of --csv and a key of --json.
+struct Cell {
+  std::string name;
+  std::variant<double, std::string> value;  ///< NaN: undefined (empty in CSV, null in JSON)
+};
+
+/// A state's row, in the order of kStateColumns, then sweep and role, then mean and CI of each
+/// quantity; its names (also of an empty row) are the CSV header.
+std::vector<Cell> state_cells(std::int64_t analysis_id, const StateRow& s) {
+  const auto number = [](std::int64_t v) { return static_cast<double>(v); };
+  std::vector<Cell> row = {{"analysis_id", number(analysis_id)},
+                           {"state_kind", s.kind},
+                           {"gamma", s.gamma},
+                           {"state_run", number(s.state_run)},
+                           {"state_seq", number(s.state_seq)},
+                           {"discard", number(s.discard)},
+                           {"n", number(s.n)},
+                           {"runs", number(s.runs)},
+                           {"first_seq", number(s.first_seq)},
+                           {"last_seq", number(s.last_seq)},
+                           {"n_capped", number(s.n_capped)},
+                           {"sweep", s.sweep},
+                           {"role", s.role}};
+  for (std::size_t q = 0; q < kQuantities.size(); ++q) {
+    const Stat& st = s.stats[q];
+    row.push_back({fmt::format("{}_mean", kQuantities[q].column), st.mean});
+    row.push_back({fmt::format("{}_ci", kQuantities[q].column),
+                   st.ci.value_or(std::numeric_limits<double>::quiet_NaN())});
+  }
+  return row;
+}
+
+std::string csv_value(const Cell& c) {
+  if (const auto* text = std::get_if<std::string>(&c.value)) return *text;
+  const double v = std::get<double>(c.value);
+  return std::isnan(v) ? std::string() : fmt::format("{}", v);
+}
+
+std::string json_value(const Cell& c) {
+  if (const auto* text = std::get_if<std::string>(&c.value)) return app::json_string(*text);
+  return app::json_number(std::get<double>(c.value));
+}
+
+/// A header line, then one line per state.
+void print_csv(app::Output& out, std::int64_t analysis_id, const std::vector<StateRow>& states) {
+  std::vector<std::string> header;
+  for (const Cell& c : state_cells(analysis_id, StateRow{})) header.push_back(c.name);
+  out.print("{}\n", fmt::join(header, ","));
   for (const StateRow& s : states) {
-    std::string line = fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}", analysis_id, s.kind,
-                                   s.gamma, s.state_run, s.state_seq, s.discard, s.n, s.runs,
-                                   s.first_seq, s.last_seq, s.n_capped, s.sweep, s.role);
-    for (const Stat& st : s.stats)
-      line += fmt::format(",{},{}", st.mean, st.ci ? fmt::format("{}", *st.ci) : std::string());
-    fmt::print("{}\n", line);
+    std::vector<std::string> line;
+    for (const Cell& c : state_cells(analysis_id, s)) line.push_back(csv_value(c));
+    out.print("{}\n", fmt::join(line, ","));
   }
 }
 
-void print_table(const store::AnalysisRecord& analysis, const std::vector<StateRow>& states) {
-  fmt::print(
+/// An array of one object per state, with the CSV's columns as keys.
+void print_json(app::Output& out, std::int64_t analysis_id, const std::vector<StateRow>& states) {
+  out.write("[");
+  const char* separator = "";
+  for (const StateRow& s : states) {
+    std::vector<std::string> fields;
+    for (const Cell& c : state_cells(analysis_id, s))
+      fields.push_back(fmt::format("{}: {}", app::json_string(c.name), json_value(c)));
+    out.print("{}\n  {{{}}}", separator, fmt::join(fields, ", "));
+    separator = ",";
+  }
+  out.write(states.empty() ? "]\n" : "\n]\n");
+}
+
+std::string state_name(const StateRow& s) {
+  if (s.kind == "tapped")
+    return fmt::format("tapped, run {}, Gamma = {}, taps after the first {}", s.state_run, s.gamma,
+                       s.discard);
+  if (s.kind == "imported")
+    return fmt::format("imported, run {}, frames after the first {}", s.state_run, s.discard);
+  return fmt::format("compressed, requested phi no. {} of {} run(s) from run {}", s.state_seq,
+                     s.runs, s.state_run);
+}
+
+void print_table(app::Output& out, const store::AnalysisRecord& analysis,
+                 const std::vector<StateRow>& states) {
+  out.print(
       "analysis {}: {}\nmean ± 95% CI (1.96 s/sqrt(n) over the state's snapshots; successive "
       "taps are correlated, so the true uncertainty is larger)\n",
       analysis.analysis_id, analysis.params);
   for (const StateRow& s : states) {
-    const std::string state =
-        s.kind == "tapped"
-            ? fmt::format("tapped, run {}, Gamma = {}, taps after the first {}", s.state_run,
-                          s.gamma, s.discard)
-            : fmt::format("compressed, requested phi no. {} of {} run(s) from run {}", s.state_seq,
-                          s.runs, s.state_run);
     const std::string label =
         s.sweep.empty() ? std::string() : fmt::format("  [sweep {}, {}]", s.sweep, s.role);
-    fmt::print("\n{}  n = {} (seq {}..{}){}\n", state, s.n, s.first_seq, s.last_seq, label);
+    out.print("\n{}  n = {} (seq {}..{}){}\n", state_name(s), s.n, s.first_seq, s.last_seq,
+              label);
     for (std::size_t q = 0; q < kQuantities.size(); ++q) {
       const Stat& st = s.stats[q];
-      fmt::print("  {:<12} {:>12.6g} ± {:<10}\n", kQuantities[q].label, st.mean,
-                 st.ci ? fmt::format("{:.3g}", *st.ci) : std::string("-"));
+      out.print("  {:<12} {:>12.6g} ± {:<10}\n", kQuantities[q].label, st.mean,
+                st.ci ? fmt::format("{:.3g}", *st.ci) : std::string("-"));
     }
   }
-  if (states.empty()) fmt::print("\nno analysed snapshots after the transients\n");
+  if (states.empty()) out.print("\nno analysed snapshots after the transients\n");
 }
 
 }  // namespace
@@ -149,21 +214,28 @@ int summary_command(int argc, char** argv) {
   opts.add_options()("help,h", "show this help and exit")(
       "db", po::value(&db_path)->default_value(db_path), "results database")(
       "analysis", po::value(&analysis_id), "analysis id (default: the most recent)")(
-      "csv", "CSV with a header instead of a table")("sweep", po::value<std::string>(),
-                                                     "only the states of this sweep (netan label)")(
+      "csv", "CSV with a header instead of a table")(
+      "json",
+      "a JSON array of one object per state (the CSV's columns as keys) instead of a table")(
+      "sweep", po::value<std::string>(), "only the states of this sweep (netan label)")(
       "role", po::value<std::string>(), "only the states of this role: measurement, reference...");
   po::variables_map vm;
   if (!parse_options(
           argc, argv, opts,
-          "Usage: netan summary --db FILE [--analysis ID] [--sweep NAME] [--role ROLE] [--csv]\n"
+          "Usage: netan summary --db FILE [--analysis ID] [--sweep NAME] [--role ROLE]\n"
+          "                     [--csv | --json]\n"
           "Per state (a tapsim run after its transient, or the packings of one requested phi\n"
           "pooled over the compress seeds): n, mean and 95% confidence interval of phi, <k>,\n"
           "<l>, D, polygon counts (full contact network) and the trace of Sigma: the\n"
           "state_summary view. A run's transient is its first 500 taps unless netan transient\n"
           "set another; the deposit (seq 0) is never counted. --sweep and --role select the\n"
-          "states whose run netan label labelled so (a compressed state: its lowest run).\n\n",
+          "states whose run netan label labelled so (a compressed state: its lowest run).\n"
+          "On stdout: a table, or with --csv a header line and one line per state, or with\n"
+          "--json a JSON array of one object per state with the CSV's columns as keys (an\n"
+          "undefined CI, n < 2: empty in CSV, null in JSON).\n\n",
           vm))
     return 0;
+  if (vm.count("csv") && vm.count("json")) usage_error("--csv and --json exclude each other");
 
   StateFilter filter;
   if (vm.count("sweep")) filter.sweep = vm["sweep"].as<std::string>();
@@ -184,10 +256,14 @@ int summary_command(int argc, char** argv) {
     analysis = all.back();
   }
   const auto states = read_states(db, analysis->analysis_id, filter);
+  app::Output out("-");
   if (vm.count("csv"))
-    print_csv(analysis->analysis_id, states);
+    print_csv(out, analysis->analysis_id, states);
+  else if (vm.count("json"))
+    print_json(out, analysis->analysis_id, states);
   else
-    print_table(*analysis, states);
+    print_table(out, *analysis, states);
+  out.close();
   return 0;
 }
 

@@ -20,3 +20,7 @@ add_dependencies(netan_import_test tapsim compress netan)
 gn_add_test(netan_merge_cli_test SOURCES netan_merge_cli_test.cpp LIBS gn::store fmt::fmt)
 target_compile_definitions(netan_merge_cli_test PRIVATE GN_NETAN="$<TARGET_FILE:netan>")
 add_dependencies(netan_merge_cli_test netan)
+gn_add_test(shell_test SOURCES shell_test.cpp LIBS gn::store fmt::fmt)
+target_compile_definitions(shell_test PRIVATE GN_TAPSIM="$<TARGET_FILE:tapsim>"
+  GN_NETAN="$<TARGET_FILE:netan>")
+add_dependencies(shell_test tapsim netan)

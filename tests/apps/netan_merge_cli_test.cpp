@@ -11,7 +11,7 @@
 #include "process.hpp"
 #include "temp_dir.hpp"
 
-namespace gn::testing {
+namespace gn::test {
 namespace {
 
 ProcessResult netan(const std::vector<std::string>& args, const std::string& log) {
@@ -155,4 +155,4 @@ TEST(NetanMerge, AKillDuringTheMergeLeavesTheTargetAsItWas) {
 }
 
 }  // namespace
-}  // namespace gn::testing
+}  // namespace gn::test

@@ -13,12 +13,12 @@
 namespace gn::store {
 namespace {
 
-using gn::testing::copy_database;
-using gn::testing::id_free_rows;
-using gn::testing::synthetic_metrics;
-using gn::testing::synthetic_run;
-using gn::testing::TempDir;
-using gn::testing::union_of;
+using gn::test::copy_database;
+using gn::test::id_free_rows;
+using gn::test::synthetic_metrics;
+using gn::test::synthetic_run;
+using gn::test::TempDir;
+using gn::test::union_of;
 
 std::int64_t scalar(Database& db, const std::string& sql) {
   Statement st(db, sql);
@@ -119,8 +119,8 @@ TEST(ShardMerge, AnOverlappingLaterShardAddsItsNewTapsAndFinishesTheRun) {
   {
     Database db(full, OpenMode::ReadWrite);
     SnapshotStore snaps(db);
-    snaps.write(gn::testing::synthetic_snapshot(1, 3, 2.0));
-    snaps.write_final(gn::testing::synthetic_snapshot(1, 4, 2.0));
+    snaps.write(gn::test::synthetic_snapshot(1, 3, 2.0));
+    snaps.write_final(gn::test::synthetic_snapshot(1, 4, 2.0));
   }
   const std::string target = dir.file("target.db");
   Database db(target, OpenMode::ReadWrite);
@@ -171,15 +171,15 @@ TEST(ShardMerge, CheckRefusesForeignNewerOlderAndCorruptShards) {
   EXPECT_THROW(check_shard(variant("older.db", "PRAGMA user_version = 2")), UsageError);
   EXPECT_THROW(check_shard(variant("foreign.db", "PRAGMA application_id = 7")), UsageError);
   const std::string text = sw.dir.file("text.db");
-  gn::testing::write_bytes(text, std::string(8192, 'x'));
+  gn::test::write_bytes(text, std::string(8192, 'x'));
   EXPECT_THROW(check_shard(text), UsageError);
   // Garbage over the pages after the first (the schema page stays readable).
   const std::string corrupt = sw.dir.file("corrupt.db");
   copy_database(sw.b, corrupt);
-  auto bytes = gn::testing::read_bytes(corrupt);
+  auto bytes = gn::test::read_bytes(corrupt);
   ASSERT_GT(bytes.size(), 4 * 4096u);
   for (std::size_t k = 2 * 4096; k < bytes.size() - 4096; ++k) bytes[k] = static_cast<char>(k * 7);
-  gn::testing::write_bytes(corrupt, bytes);
+  gn::test::write_bytes(corrupt, bytes);
   EXPECT_THROW(check_shard(corrupt), UsageError);
 }
 

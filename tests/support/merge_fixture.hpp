@@ -17,7 +17,7 @@
 #include "gn/store/run_store.hpp"
 #include "gn/store/snapshot_store.hpp"
 
-namespace gn::testing {
+namespace gn::test {
 
 /// A snapshot whose every value depends on (salt, seq, index), with inexact doubles.
 inline store::Snapshot synthetic_snapshot(std::int64_t run_id, std::int64_t seq, double salt,
@@ -162,4 +162,4 @@ inline std::vector<std::string> union_of(const std::vector<std::string>& paths) 
   return {all.begin(), all.end()};
 }
 
-}  // namespace gn::testing
+}  // namespace gn::test
