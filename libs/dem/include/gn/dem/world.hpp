@@ -85,6 +85,8 @@ class World {
   [[nodiscard]] double kinetic_energy() const;
   /// Number of neighbour-list rebuilds so far (diagnostics and benchmarks).
   [[nodiscard]] std::uint64_t rebuilds() const { return rebuilds_; }
+  /// Number of candidate pairs in the neighbour list now (diagnostics and benchmarks).
+  [[nodiscard]] std::size_t tracked_pairs() const { return pairs_.size(); }
 
  private:
   struct WallSpring {
