@@ -10,6 +10,7 @@
 // with all digits, so two builds can be checked to compute the same trajectory.
 #include <cstdint>
 #include <cstdio>
+#include <numbers>
 #include <string_view>
 
 #include "gn/dem/equilibrium.hpp"
@@ -31,6 +32,7 @@ constexpr int kSteps = 2000;
 [[gnu::noinline]] std::uint64_t measure_tap(dem::World& world) {
   dem::TapParams tap;
   tap.gamma = 4.0;
+  tap.nu = 0.5 * std::numbers::pi;  // pinned: bench/lammps/in.tap's nu, whatever tapsim's default
   dem::EquilibriumDetector detector(dem::EquilibriumParams{});
   return dem::tap(world, tap, detector).steps;
 }

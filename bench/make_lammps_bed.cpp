@@ -44,6 +44,7 @@ std::size_t pair_contacts(const gn::dem::World& world) {
 void trace(gn::dem::World world, std::uint64_t ntap, std::uint64_t nrelax) {
   gn::dem::TapParams tap;
   tap.gamma = 4.0;
+  tap.nu = 0.5 * std::numbers::pi;  // pinned: bench/lammps/in.tap's nu, whatever tapsim's default
   const double dt = world.config().dt;
   const double a = tap.amplitude(world.config().gravity);
   const double w = 2.0 * std::numbers::pi * tap.nu;

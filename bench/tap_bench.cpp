@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <numbers>
 
 #include "gn/dem/equilibrium.hpp"
 #include "gn/dem/tap_protocol.hpp"
@@ -46,6 +47,7 @@ void BM_TapCycle512(benchmark::State& state) {
   const auto n = static_cast<double>(bed.particles().size());
   dem::TapParams tap;
   tap.gamma = 4.0;
+  tap.nu = 0.5 * std::numbers::pi;    // pinned: bench/lammps/in.tap's nu, whatever tapsim's default
   const dem::EquilibriumParams eq{};  // the detector defaults, as tapsim uses them
 
   std::uint64_t steps = 0;

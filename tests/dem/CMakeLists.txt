@@ -17,6 +17,7 @@ gn_add_test(dem_test
     compression_determinism_test.cpp
     pair_forces_test.cpp
     pair_contact_test.cpp
+    neighbour_lists_test.cpp
   LIBS gn::dem)
 # pair_forces_test.cpp tests the private pair-force kernels of libs/dem/src.
 target_include_directories(dem_test PRIVATE ${PROJECT_SOURCE_DIR}/libs/dem/src)

@@ -11,13 +11,15 @@ namespace gn::dem::detail {
 /// First half of a velocity-Verlet step for arrays of length n: v += F/m dt/2, x += v dt;
 /// then the forces are reset to (0, -weight) (fused here to save a pass; weight is m g, or
 /// 0 without gravity). Returns whether some grain is now farther than sqrt(limit2) from its
-/// reference position (xr, yr).
+/// reference position (xr + ux, yr + uy): (ux, uy) is a displacement common to every grain
+/// (World follows a bed that moves as a whole with it; 0 for no shift).
 inline bool kick_drift(std::size_t n, double dt, double* __restrict x, double* __restrict y,
                        double* __restrict th, double* __restrict vx, double* __restrict vy,
                        double* __restrict w, double* __restrict fx, double* __restrict fy,
                        double* __restrict tq, const double* __restrict im,
                        const double* __restrict ii, const double* __restrict weight,
-                       const double* __restrict xr, const double* __restrict yr, double limit2) {
+                       const double* __restrict xr, const double* __restrict yr, double limit2,
+                       double ux = 0.0, double uy = 0.0) {
   const double half = 0.5 * dt;
   // Count of grains beyond the limit, as a 64-bit integer (the width of the doubles, so the
   // loop vectorises): a floating-point sum would be reduced in order, one lane after the
@@ -33,7 +35,7 @@ inline bool kick_drift(std::size_t n, double dt, double* __restrict x, double* _
     fx[k] = 0.0;
     fy[k] = -weight[k];
     tq[k] = 0.0;
-    const double ddx = x[k] - xr[k], ddy = y[k] - yr[k];
+    const double ddx = (x[k] - xr[k]) - ux, ddy = (y[k] - yr[k]) - uy;
     far += ddx * ddx + ddy * ddy > limit2 ? 1 : 0;
   }
   return far > 0;

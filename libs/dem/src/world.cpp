@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "gn/core/error.hpp"
 #include "integrator.hpp"
@@ -33,17 +34,75 @@ void World::rebuild_pairs() {
   // moves more than skin/2 and the box (floor) moves less than skin/2, so no other grain can
   // reach the wall.
   for (std::vector<std::uint32_t>& list : wall_candidates_) list.clear();
+  constexpr double kFar = std::numeric_limits<double>::infinity();
+  floor_gap_ = left_gap_ = right_gap_ = kFar;
   for (std::size_t k = 0; k < p_.size(); ++k) {
     const double reach = p_.r[k] + config_.skin;
     const WallSpring* const s = &walls_[3 * k];
     const auto id = static_cast<std::uint32_t>(k);
-    if (p_.y[k] - box_.y < reach || s[kFloor].touching) wall_candidates_[kFloor].push_back(id);
-    if (p_.x[k] < reach || s[kLeft].touching) wall_candidates_[kLeft].push_back(id);
-    if (config_.width - p_.x[k] < reach || s[kRight].touching)
+    const double to_floor = p_.y[k] - box_.y, to_right = config_.width - p_.x[k];
+    if (to_floor < reach || s[kFloor].touching)
+      wall_candidates_[kFloor].push_back(id);
+    else
+      floor_gap_ = std::min(floor_gap_, to_floor - p_.r[k]);
+    if (p_.x[k] < reach || s[kLeft].touching)
+      wall_candidates_[kLeft].push_back(id);
+    else
+      left_gap_ = std::min(left_gap_, p_.x[k] - p_.r[k]);
+    if (to_right < reach || s[kRight].touching)
       wall_candidates_[kRight].push_back(id);
+    else
+      right_gap_ = std::min(right_gap_, to_right - p_.r[k]);
   }
+  shift_x_ = shift_y_ = 0.0;
   stale_lists_ = false;
   ++rebuilds_;
+}
+
+// When the lists hold. Every grain k is within h = skin/2 of its reference position shifted by
+// the common displacement u = (shift_x_, shift_y_): x_k = x_ref_k + u + e_k, |e_k| <= h.
+// * Pairs: a pair not in the list was at least R_i + R_j + skin apart at the rebuild; the
+//   common part u cancels in r_i - r_j, so it is still at least R_i + R_j + skin - |e_i| - |e_j|
+//   >= R_i + R_j apart: not touching. (With u = 0 this is the usual Verlet-list rule.)
+// * Walls: a grain that is no candidate of the floor had y - y_box - R >= floor_gap_ at the
+//   rebuild; now y - y_box - R >= floor_gap_ + u_y - h - (y_box - box_ref_y_), so it cannot touch
+//   the floor while that bound is >= 0; likewise x - R >= left_gap_ + u_x - h for the left wall
+//   and (width - x) - R >= right_gap_ - u_x - h for the right one.
+// A bed thrown up by a tap (and the bed riding on the moving box) moves as a whole, several
+// skins between rebuilds; following u, the lists last until the grains move apart or near a
+// wall. Which non-touching pairs the list holds does not change any force (only touching pairs
+// contribute, in (i, j) order), so this changes when the lists are rebuilt, never a trajectory.
+bool World::lists_hold(bool moved_far) {
+  const double h = 0.5 * config_.skin;
+  const auto walls_hold = [this, h] {
+    const double box_moved = box_.y - box_ref_y_;
+    return floor_gap_ + shift_y_ - h - box_moved >= 0.0 && left_gap_ + shift_x_ - h >= 0.0 &&
+           right_gap_ - shift_x_ - h >= 0.0;
+  };
+  if (!moved_far && walls_hold()) return true;
+  // Some grain left its shifted reference, or u is out of date for a wall: centre u on the
+  // displacements since the rebuild (the middle of their range per axis) and keep the lists if
+  // every grain is within h of it and the walls hold with it.
+  const Particles& p = p_;
+  const std::size_t n = p.size();
+  double lo_x = 0.0, hi_x = 0.0, lo_y = 0.0, hi_y = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double dx = p.x[k] - x_ref_[k], dy = p.y[k] - y_ref_[k];
+    lo_x = k == 0 ? dx : std::min(lo_x, dx);
+    hi_x = k == 0 ? dx : std::max(hi_x, dx);
+    lo_y = k == 0 ? dy : std::min(lo_y, dy);
+    hi_y = k == 0 ? dy : std::max(hi_y, dy);
+  }
+  const double ux = 0.5 * (lo_x + hi_x), uy = 0.5 * (lo_y + hi_y);
+  std::int64_t far = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double ex = (p.x[k] - x_ref_[k]) - ux, ey = (p.y[k] - y_ref_[k]) - uy;
+    far += ex * ex + ey * ey > h * h ? 1 : 0;
+  }
+  if (far > 0) return false;
+  shift_x_ = ux;
+  shift_y_ = uy;
+  return walls_hold();
 }
 
 template <int W>
@@ -133,11 +192,9 @@ GN_DEM_AVX2_CLONES void World::step(const BoxState& box_next) {
       detail::kick_drift(n, config_.dt, p.x.data(), p.y.data(), p.theta.data(), p.vx.data(),
                          p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(), p.torque.data(),
                          p.inv_mass.data(), p.inv_inertia.data(), weight, x_ref_.data(),
-                         y_ref_.data(), 0.25 * config_.skin * config_.skin);
+                         y_ref_.data(), 0.25 * config_.skin * config_.skin, shift_x_, shift_y_);
   box_ = box_next;
-  const double box_moved = box_.y - box_ref_y_;
-  if (moved_far || stale_lists_ || box_moved * box_moved > 0.25 * config_.skin * config_.skin)
-    rebuild_pairs();
+  if (stale_lists_ || !lists_hold(moved_far)) rebuild_pairs();
   wall_pass();
   pair_forces();
   detail::kick(n, config_.dt, p.vx.data(), p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(),

@@ -51,6 +51,10 @@ class EquilibriumDetector {
   std::uint64_t start_ = 0;         ///< step of reset()
   std::uint64_t stable_since_ = 0;  ///< step at which the current contact set was first seen
   std::vector<std::int64_t> signature_;
+  // Working memory of update(), kept so that a check allocates nothing.
+  std::vector<std::int64_t> fresh_;
+  std::vector<int> count_;
+  std::vector<char> on_floor_;
   int rattlers_ = 0;
   bool have_signature_ = false;
 };

@@ -76,6 +76,19 @@ class World {
   [[nodiscard]] std::vector<ContactRecord> contacts() const;
   /// Number of live contacts of each grain (walls included).
   [[nodiscard]] std::vector<int> contact_counts() const;
+  /// Calls f(i, j) for every live contact in the order of contacts() (j as there: a grain, or
+  /// a Wall code), without computing forces or contact points: the equilibrium detector's
+  /// per-check work.
+  template <typename F>
+  void for_each_contact(F&& f) const {
+    for (std::size_t k = 0; k < pairs_.size(); ++k)
+      if (pairs_.touching[k])
+        f(static_cast<std::int32_t>(pairs_.i[k]), static_cast<std::int32_t>(pairs_.j[k]));
+    for (std::size_t k = 0; k < p_.size(); ++k)
+      for (std::int32_t w = 0; w < 3; ++w)
+        if (walls_[3 * k + static_cast<std::size_t>(w)].touching)
+          f(static_cast<std::int32_t>(k), -1 - w);
+  }
   /// Restores tangential springs of stored contacts (after constructing from a snapshot).
   void restore_springs(const std::vector<ContactRecord>& stored);
   /// Sets the step counter (restored from a snapshot).
@@ -95,6 +108,9 @@ class World {
   };
 
   void rebuild_pairs();
+  /// Whether the pair and wall lists still hold every contact that can form this step; may
+  /// re-centre the reference positions on the bed's common displacement (see world.cpp).
+  bool lists_hold(bool moved_far);
   void compute_forces();  ///< gravity + walls + pairs, with the current positions/velocities
   void wall_pass();       ///< wall forces of the grains near a wall
   /// Forces of wall `W` (kFloor, kLeft, kRight in world.cpp) on its candidate grains.
@@ -117,6 +133,12 @@ class World {
   bool stale_lists_ = false;  ///< state edited from outside: rebuild before the next forces
   std::vector<double> x_ref_, y_ref_;  ///< positions at the last rebuild
   double box_ref_y_ = 0.0;             ///< box position at the last rebuild
+  /// Displacement common to every grain since the last rebuild (the bed moving as a whole):
+  /// the lists hold while every grain is within skin/2 of its reference shifted by it.
+  double shift_x_ = 0.0, shift_y_ = 0.0;
+  /// At the last rebuild, the smallest gap (distance to the wall less the radius) of the grains
+  /// that are not candidates of the floor, the left and the right wall (at least skin).
+  double floor_gap_ = 0.0, left_gap_ = 0.0, right_gap_ = 0.0;
   /// Per wall (floor, left, right), the grains that may touch it before the next rebuild.
   std::array<std::vector<std::uint32_t>, 3> wall_candidates_;
 };

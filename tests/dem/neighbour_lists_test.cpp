@@ -1,0 +1,131 @@
+// World's pair and wall lists between rebuilds: they must hold every contact, also when they
+// follow a bed that moves as a whole (World::lists_hold), and they must follow it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <set>
+#include <utility>
+
+#include "gn/dem/deposit.hpp"
+#include "gn/dem/equilibrium.hpp"
+#include "gn/dem/tap_protocol.hpp"
+#include "gn/dem/world.hpp"
+
+namespace gn::dem {
+namespace {
+
+/// Every overlapping grain pair and grain-wall pair, found from the positions alone (all
+/// pairs), against the contacts the world's lists report: they must be the same set.
+void expect_lists_hold_every_contact(const World& world) {
+  const Particles& p = world.particles();
+  std::set<std::pair<int, int>> expected, found;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], reach = p.r[i] + p.r[j];
+      if (dx * dx + dy * dy < reach * reach)
+        expected.emplace(static_cast<int>(i), static_cast<int>(j));
+    }
+    const int k = static_cast<int>(i);
+    if (p.r[i] - (p.y[i] - world.box().y) > 0.0) expected.emplace(k, -1);
+    if (p.r[i] - p.x[i] > 0.0) expected.emplace(k, -2);
+    if (p.r[i] - (world.config().width - p.x[i]) > 0.0) expected.emplace(k, -3);
+  }
+  for (const ContactRecord& c : world.contacts()) found.emplace(c.i, c.j);
+  ASSERT_EQ(found, expected) << "at step " << world.steps();
+}
+
+/// 64 grains in a 6.39 d box, settled.
+World settled_bed() {
+  DepositParams dep;
+  dep.n = 64;
+  dep.width = 6.39;
+  WorldConfig config;
+  config.width = dep.width;
+  World world(config, random_column(dep));
+  EquilibriumDetector detector(EquilibriumParams{});
+  relax(world, detector);
+  return world;
+}
+
+TEST(NeighbourLists, FollowABedThrownAsAWhole) {
+  // The settled bed given 5 sqrt(gd) upwards, every grain alike: it flies 12.5 d up and back
+  // nearly as one block (the grains at the side walls are slowed by wall friction, so some
+  // relative motion remains). The plain Verlet rule (rebuild when a grain is skin/2 from where
+  // it was at the last rebuild) rebuilds at least once per skin/2 that the centre of mass
+  // travels; following the common displacement, the lists must last longer.
+  World world = settled_bed();
+  for (double& vy : world.mutable_particles().vy) vy += 5.0;
+  world.step(BoxState{});  // the rebuild that mutable_particles() asks for
+  const std::uint64_t rebuilds0 = world.rebuilds();
+  const auto centre_y = [&world] {
+    double sum = 0.0;
+    for (const double y : world.particles().y) sum += y;
+    return sum / static_cast<double>(world.particles().size());
+  };
+  double path = 0.0, y_prev = centre_y();
+  for (int s = 0; s < 95000; ++s) {  // 9.5 time units: still in the air (10 to land)
+    world.step(BoxState{});
+    const double y = centre_y();
+    path += std::abs(y - y_prev);
+    y_prev = y;
+    if (s % 10 == 0) expect_lists_hold_every_contact(world);
+    if (HasFatalFailure()) return;
+  }
+  const double plain_at_least = path / (0.5 * world.config().skin);  // 380 here
+  // Measured: 313 rebuilds (the real 512-grain bed in its 13.39 d box, thrown by a Gamma = 30
+  // tap, gains more: 40.8 -> 21.7 rebuilds per 1000 steps, docs/studies/tap-time.md).
+  EXPECT_LT(static_cast<double>(world.rebuilds() - rebuilds0), plain_at_least);
+  for (int s = 0; s < 50000; ++s) {  // the landing
+    world.step(BoxState{});
+    if (s % 10 == 0) expect_lists_hold_every_contact(world);
+    if (HasFatalFailure()) return;
+  }
+}
+
+TEST(NeighbourLists, SeeABedDroppedAsAWholeReachTheFloor) {
+  // The settled bed lifted 1 d, at rest, falls as one block: at its last rebuild no grain was
+  // near the floor, and following the bed the lists last while it falls, so it is the floor's
+  // own bound (the smallest gap of the grains that are no floor candidates) that must ask for
+  // a rebuild before the lowest grains land (after sqrt(2) time units, 14142 steps).
+  World world = settled_bed();
+  Particles& p = world.mutable_particles();
+  for (double& y : p.y) y += 1.0;
+  for (double& vx : p.vx) vx = 0.0;
+  for (double& vy : p.vy) vy = 0.0;
+  for (double& w : p.omega) w = 0.0;
+  for (int s = 0; s < 20000; ++s) {
+    world.step(BoxState{});
+    if (s >= 13000) expect_lists_hold_every_contact(world);
+    if (HasFatalFailure()) return;
+  }
+}
+
+TEST(NeighbourLists, HoldEveryContactThroughAHardTap) {
+  // A Gamma = 30 tap of the slow pulse (nu = 0.25): the box starts up at 19 sqrt(gd) and
+  // decelerates at up to 30 g, so the bed is kicked, leaves the box, spreads ~180 d high and
+  // rains down. Every 10th step of the motion and of the first 4*10^5 steps after it (flight,
+  // landing, most of the settling) is checked against all pairs.
+  World world = settled_bed();
+  expect_lists_hold_every_contact(world);
+  TapParams tap;
+  tap.gamma = 30.0;
+  tap.nu = 0.25;
+  const double a = tap.amplitude(world.config().gravity), w = 2.0 * std::numbers::pi * tap.nu;
+  const double dt = world.config().dt;
+  for (int k = 1; static_cast<double>(k) * dt < 0.5 / tap.nu; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    world.step(BoxState{a * std::sin(w * t), a * w * std::cos(w * t)});
+    if (k % 10 == 0) expect_lists_hold_every_contact(world);
+    if (HasFatalFailure()) return;
+  }
+  for (int s = 0; s < 400000; ++s) {
+    world.step(BoxState{});
+    if (s % 10 == 0) expect_lists_hold_every_contact(world);
+    if (HasFatalFailure()) return;
+  }
+}
+
+}  // namespace
+}  // namespace gn::dem
