@@ -84,22 +84,24 @@ TEST(NeighbourLists, FollowABedThrownAsAWhole) {
   }
 }
 
-TEST(NeighbourLists, SeeABedDroppedAsAWholeReachTheFloor) {
-  // The settled bed lifted 1 d, at rest, falls as one block: at its last rebuild no grain was
-  // near the floor, and following the bed the lists last while it falls, so it is the floor's
-  // own bound (the smallest gap of the grains that are no floor candidates) that must ask for
-  // a rebuild before the lowest grains land (after sqrt(2) time units, 14142 steps).
-  World world = settled_bed();
-  Particles& p = world.mutable_particles();
-  for (double& y : p.y) y += 1.0;
-  for (double& vx : p.vx) vx = 0.0;
-  for (double& vy : p.vy) vy = 0.0;
-  for (double& w : p.omega) w = 0.0;
-  for (int s = 0; s < 20000; ++s) {
+TEST(NeighbourLists, SeeGrainsFallingAsOneReachTheFloor) {
+  // Three grains far apart, at rest 2.5 d above the floor, fall side by side: they move exactly
+  // alike, so following their common displacement no grain ever leaves its shifted reference,
+  // and it is the floor's own bound (the smallest gap of the grains that are no floor
+  // candidates, against the common fall) that must rebuild the lists before they land (after
+  // sqrt(5) time units) and bounce.
+  Particles p;
+  for (const double x : {2.0, 5.0, 8.0}) p.add(x, 3.0, 0.5, kUnitDensity);
+  WorldConfig config;
+  World world(config, std::move(p));
+  int floor_steps = 0;
+  for (int s = 0; s < 40000; ++s) {
     world.step(BoxState{});
-    if (s >= 13000) expect_lists_hold_every_contact(world);
+    if (s >= 20000) expect_lists_hold_every_contact(world);
     if (HasFatalFailure()) return;
+    floor_steps += world.contact_counts()[0];
   }
+  EXPECT_GT(floor_steps, 0);  // it did land within the checked steps
 }
 
 TEST(NeighbourLists, HoldEveryContactThroughAHardTap) {
