@@ -16,6 +16,9 @@ struct EquilibriumParams {
   double max_relax = 200.0;           ///< cap on the relaxation time [sqrt(d/g)]; flagged
 };
 
+/// Number of free rollers (grains whose only contact is the floor) of the world as it is now.
+int count_free_rollers(const World& world);
+
 /// Decides when a relaxing packing is in mechanical equilibrium.
 ///
 /// The packing is in equilibrium when (a) every grain touches something (a grain without
@@ -51,10 +54,6 @@ class EquilibriumDetector {
   std::uint64_t start_ = 0;         ///< step of reset()
   std::uint64_t stable_since_ = 0;  ///< step at which the current contact set was first seen
   std::vector<std::int64_t> signature_;
-  // Working memory of update(), kept so that a check allocates nothing.
-  std::vector<std::int64_t> fresh_;
-  std::vector<int> count_;
-  std::vector<char> on_floor_;
   int rattlers_ = 0;
   bool have_signature_ = false;
 };
