@@ -10,6 +10,7 @@
 // with all digits, so two builds can be checked to compute the same trajectory.
 #include <cstdint>
 #include <cstdio>
+#include <numbers>
 #include <string_view>
 
 #include "gn/dem/equilibrium.hpp"

@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <numbers>
 
 #include "gn/dem/equilibrium.hpp"
 #include "gn/dem/tap_protocol.hpp"
