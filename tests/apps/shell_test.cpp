@@ -129,26 +129,33 @@ TEST_F(Shell, NetanFileReadsEitherCsvFromStandardInput) {
 }
 
 TEST_F(Shell, SummaryCsvImportsIntoSqliteAndJsonAgreesWithIt) {
-  // --discard 1: seq 2 and 3 of each run, two states of n = 2.
+  // A transient of 1 tap: seq 2 and 3 of each run, two states of n = 2.
   const auto r =
       sh(dir_,
-         "$netan summary --db s.db --discard 1 --csv |"
+         "$netan transient --db s.db --discard 1\n"
+         "$netan summary --db s.db --csv |"
          "  sqlite3 -csv :memory: '.import /dev/stdin s' 'SELECT count(*), sum(n) FROM s'\n"
-         "$netan summary --db s.db --discard 1 --csv | sed -n 2p | cut -d, -f2,6,9\n"
-         "$netan summary --db s.db --discard 1 --json | python3 -c '"
+         "$netan summary --db s.db --csv | sed -n 2p | cut -d, -f4,7,14\n"
+         "$netan summary --db s.db --json | python3 -c '"
          "import json, sys; d = json.load(sys.stdin)\n"
-         "print(\"%d,%d,%r\" % (d[0][\"run_id\"], d[0][\"n\"], d[0][\"phi_mean\"]))'\n"
+         "print(\"%d,%d,%r\" % (d[0][\"state_run\"], d[0][\"n\"], d[0][\"phi_mean\"]))'\n"
          // n = 1: the CI is undefined, empty in CSV and null in JSON.
-         "$netan summary --db s.db --discard 2 --csv | sed -n 2p | cut -d, -f10\n"
-         "$netan summary --db s.db --discard 2 --json | python3 -c '"
+         "$netan transient --db s.db --discard 2\n"
+         "$netan summary --db s.db --csv | sed -n 2p | cut -d, -f15\n"
+         "$netan summary --db s.db --json | python3 -c '"
          "import json, sys; print(json.load(sys.stdin)[0][\"phi_ci\"])'\n");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::vector<std::string> lines = lines_of(r.out);
   ASSERT_EQ(lines.size(), 5u) << r.out;
   EXPECT_EQ(lines[0], "2,4");
-  // The first state (run 1): its phi mean, computed here from the stored snapshots.
+  // The first state (states are listed by increasing Gamma): its phi mean, computed here from
+  // the stored snapshots of the run with the lowest Gamma.
   store::Database db(dir_.file("s.db"), store::OpenMode::ReadOnly);
-  store::Statement st(db, "SELECT phi FROM snapshots WHERE run_id = 1 AND seq > 1 ORDER BY seq");
+  store::Statement first(db, "SELECT run_id FROM snapshots WHERE seq > 0 ORDER BY gamma, run_id LIMIT 1");
+  ASSERT_TRUE(first.step());
+  const std::int64_t run = first.column_int(0);
+  store::Statement st(db, "SELECT phi FROM snapshots WHERE run_id = ? AND seq > 1 ORDER BY seq");
+  st.bind(1, run);
   double sum = 0.0;
   int n = 0;
   while (st.step()) {
@@ -156,7 +163,7 @@ TEST_F(Shell, SummaryCsvImportsIntoSqliteAndJsonAgreesWithIt) {
     ++n;
   }
   ASSERT_EQ(n, 2);
-  EXPECT_EQ(lines[1], fmt::format("1,2,{}", sum / n));
+  EXPECT_EQ(lines[1], fmt::format("{},2,{}", run, sum / n));
   EXPECT_EQ(lines[2], lines[1]);  // Python's repr and ours: both the shortest round-trip form
   EXPECT_EQ(lines[3], "");
   EXPECT_EQ(lines[4], "None");
@@ -166,12 +173,13 @@ TEST_F(Shell, HeadEndsThePipelineWithoutAnErrorLine) {
   const auto r = sh(dir_,
                     "$netan summary --db s.db --csv | head -1\n"
                     "echo \"netan ${PIPESTATUS[0]}\"\n"
-                    "$netan export --db s.db --snapshot 4 --format extxyz -o - | head -1\n"
+                    "$netan export --db s.db --snapshot 4 --format extxyz --table disks -o - | head -1\n"
                     "$netan render --db s.db --snapshot 4 -o - | grep -c '<circle'\n");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   const auto header = r.out.substr(0, r.out.find('\n'));
-  EXPECT_EQ(header.rfind("analysis_id,run_id,tool,gamma,state_seq,n,first_seq,last_seq,phi_mean,"
+  EXPECT_EQ(header.rfind("analysis_id,state_kind,gamma,state_run,state_seq,discard,n,runs,"
+                         "first_seq,last_seq,n_capped,sweep,role,phi_mean,"
                          "phi_ci,",
                          0),
             0u)
@@ -223,7 +231,8 @@ TEST_F(Shell, AClosedPipeEndsEveryToolBySigpipeWithoutAMessage) {
   const std::vector<std::vector<std::string>> commands = {
       {GN_NETAN, "summary", "--db", db, "--csv"},
       {GN_NETAN, "summary", "--db", db},
-      {GN_NETAN, "export", "--db", db, "--snapshot", "4", "--format", "extxyz", "-o", "-"},
+      {GN_NETAN, "export", "--db", db, "--snapshot", "4", "--format", "extxyz", "--table", "disks",
+       "-o", "-"},
       {GN_NETAN, "render", "--db", db, "--snapshot", "4", "-o", "-"},
       {GN_NETAN, "--help"},
       {GN_NETAN, "analyze", "--help"},
@@ -241,7 +250,7 @@ TEST_F(Shell, AClosedPipeEndsEveryToolBySigpipeWithoutAMessage) {
 TEST_F(Shell, AFullDiskOnStdoutIsExitOneWithOneLine) {
   for (const char* command :
        {"$netan summary --db s.db --csv", "$netan summary --db s.db --json",
-        "$netan export --db s.db --snapshot 4 --format extxyz -o -",
+        "$netan export --db s.db --snapshot 4 --format extxyz --table disks -o -",
         "$netan render --db s.db --snapshot 4 -o -",
         "$netan file --disks s4_disks.csv --contacts s4_contacts.csv", "$netan --help",
         "$tapsim --db s.db $bed --gamma 4 --taps 3 -q", "$tapsim --version"}) {

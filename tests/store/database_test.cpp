@@ -113,7 +113,7 @@ TEST(Database, RefusesANewerSchemaAndLeavesTheFileUnchanged) {
     Database db(path, OpenMode::ReadWrite);
     FAIL() << "opened a newer schema";
   } catch (const UsageError& e) {
-    EXPECT_NE(std::string(e.what()).find("schema version 7"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("schema version 99"), std::string::npos) << e.what();
   }
   EXPECT_EQ(read_bytes(path), before);
 }

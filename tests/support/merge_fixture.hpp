@@ -107,7 +107,7 @@ inline std::vector<std::string> id_free_rows(const std::string& path) {
       "FROM runs WHERE run_id = CAST(x.value AS INTEGER)) ELSE x.value END FROM run_params x "
       "JOIN runs r USING (run_id)",
       "SELECT 'jamming_probes', r.uuid, x.* FROM jamming_probes x JOIN runs r USING (run_id)",
-      "SELECT 'transients', r.uuid, x.* FROM transients x JOIN runs r USING (run_id)",
+      "SELECT 'sweep_runs', r.uuid, x.* FROM sweep_runs x JOIN runs r USING (run_id)",
       "SELECT 'snapshots', r.uuid, x.* FROM snapshots x JOIN runs r USING (run_id)",
       std::string("SELECT 'particles', r.uuid, s.seq, x.* FROM particles x") + snap,
       std::string("SELECT 'contacts', r.uuid, s.seq, x.* FROM contacts x") + snap,
