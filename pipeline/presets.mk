@@ -1,14 +1,14 @@
 # Sweep parameters of every preset, in one place. The Makefile uses <preset>_<NAME>; a NAME given
 # on the command line overrides it: make -C pipeline quick GAMMAS="2 4 8" TAPS=60 DISCARD=20
 #
-# Protocol (README "Pipeline"): an annealing chain of tapsim runs, ANNEAL = Gamma:taps stages
+# Protocol (docs/pipeline.md): an annealing chain of tapsim runs, ANNEAL = Gamma:taps stages
 # from the highest Gamma down, the first from a random deposit (seed SEED), each next one from
 # the last snapshot of the one before (tapsim --init-run). Every Gamma of GAMMAS is then one
 # measurement run of TAPS taps from the anneal's last packing; the first DISCARD taps of each are
 # the transient. One compress run (COMPRESS_N grains) per seed of COMPRESS_SEEDS stores the
 # packings at COMPRESS_PHIS; Figs. 5 and 6 pool the packings of equal phi over the seeds.
 # NU is tapsim's --nu; empty (every preset) is tapsim's default, 0.25: the paper's nu read as
-# an angular frequency (README "The model"). NU=1.5707963267948966 reads it literally.
+# an angular frequency (docs/model.md). NU=1.5707963267948966 reads it literally.
 # TAPSIM_OPTS / COMPRESS_OPTS are extra options for every tapsim / compress run. The compressed
 # reference is frictionless (--mu 0): its jamming point is then phi_J = 0.840 (N = 512, seed 1),
 # between the paper's 0.82 (unjammed) and 0.85 (jammed); with mu = 0.5 it jams at 0.800, below

@@ -1,10 +1,10 @@
-# The preset on a Slurm cluster (included by the Makefile with preset.mk; README "On a cluster"):
+# The preset on a Slurm cluster (included by the Makefile with preset.mk; docs/cluster.md):
 #   make -C pipeline slurm PRESET=paper SLURM_OPTS="--partition=cpu --account=lab --time=12:00:00"
 # submits, with sbatch, the compress seeds (a job array) and the annealing chain (one job), then
 # one job array with a task per measurement run (afterok on the anneal), then the merge of the
 # shards (afterok on every run) and the analysis + figures + report (afterok on the merge).
-# Every task writes its own shard database under $(SLURM_RESULTS)/$(PRESET)/shards (README "On a
-# cluster" says where and why); re-running `make slurm` submits only what is unfinished.
+# Every task writes its own shard database under $(SLURM_RESULTS)/$(PRESET)/shards (docs/cluster.md says
+# where and why); re-running `make slurm` submits only what is unfinished.
 SLURM_OPTS          ?=
 SLURM_CPUS_ANNEAL   ?= 1
 SLURM_CPUS_TAP      ?= 1

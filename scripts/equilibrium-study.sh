@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sensitivity of the steady state to the equilibrium detector (issue: tapsim, DESIGN §3).
+# Sensitivity of the steady state to the equilibrium detector (the equilibrium detector, docs/model.md).
 # Two parts (docs/studies/equilibrium.md):
 #  1. paired: every snapshot of the default run is relaxed further until each 10x stricter
 #     criterion is met too (tapsim-relax-check); the shifts of phi and <k> show whether the

@@ -1,4 +1,4 @@
-// ContactLaw::evaluate against the formulas of DESIGN §3, term by term.
+// ContactLaw::evaluate against the formulas of docs/model.md, term by term.
 #include "gn/dem/contact_law.hpp"
 
 #include <gtest/gtest.h>

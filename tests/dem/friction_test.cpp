@@ -1,7 +1,7 @@
 // Coulomb friction and rolling through the world: slide-to-roll transitions of a disk on the
 // floor, the no-slip threshold of a pushed disk, spin against each wall.
 //
-// Sign conventions (DESIGN §3, world.hpp). Floor: n = +y, t = (-n_y, n_x) = -x. The velocity
+// Sign conventions (docs/model.md, world.hpp). Floor: n = +y, t = (-n_y, n_x) = -x. The velocity
 // of the grain's contact point (at -R n below the centre) is v + omega x (-R n) = v - R omega t,
 // so vt = v.t - R omega = -vx - R omega; the friction force is ft t, i.e. Fx = -ft, and the
 // torque is -R ft = R Fx. Hence, on a flat floor, Iω - m R vx is exactly invariant

@@ -2,7 +2,7 @@
 // disks (momentum, angular momentum, energy, Coulomb impulse), disks pressed together on fixed
 // axles (rolling and slipping gears), and the Coulomb threshold of the tangential force.
 //
-// Sign conventions (DESIGN §3, world.hpp). n = (r_i - r_j) / |r_i - r_j| points from j to i and
+// Sign conventions (docs/model.md, world.hpp). n = (r_i - r_j) / |r_i - r_j| points from j to i and
 // t = (-n_y, n_x) is n turned counter-clockwise, so n x t = +1 (z component of the 2D cross
 // product). The contact point is at r_i - R_i n = r_j + R_j n (to O(delta)). The velocity of
 // grain i's material point there is v_i + omega_i z x (-R_i n) = v_i - R_i omega_i t (z x n = t);
@@ -469,7 +469,7 @@ TEST(PairContact, UnequalDisksOnAxlesSlipUntilTheyRollAsGears) {
 // state exactly as built: unequal disks (R_i = 0.5, R_j = 0.7) overlapping by 1e-3 along a line
 // of centres at 30 degrees, approaching at vn = -0.1 (fn = kn delta + gamma_n 0.1 = 130), on a
 // common drift. The slip rate u is produced three ways: by a tangential velocity of i, by the
-// spin of i alone (omega_i = -u / R_i) or by that of j alone (omega_j = -u / R_j); the DESIGN
+// spin of i alone (omega_i = -u / R_i) or by that of j alone (omega_j = -u / R_j); the model
 // formula gives vt = u for all three. On a fresh contact xi = vt dt, so the trial force is
 // -(ks dt + gamma_s) u and the threshold is u* = mu fn / (ks dt + gamma_s) = 0.3204.
 TEST(PairContact, TangentialForceIsSpringPlusDashpotBelowTheCoulombLimitAndMuFnAbove) {
@@ -499,7 +499,7 @@ TEST(PairContact, TangentialForceIsSpringPlusDashpotBelowTheCoulombLimitAndMuFnA
       const ContactRecord* c = pair_contact(cs);
       ASSERT_NE(c, nullptr);
       const auto where = [&] { return testing::Message() << "source " << source << " u " << u; };
-      // The kinematics, independently from the state as built (DESIGN §3).
+      // The kinematics, independently from the state as built (docs/model.md).
       const double dx = p.x[0] - p.x[1], dy = p.y[0] - p.y[1], dist = std::hypot(dx, dy);
       const double mx = dx / dist, my = dy / dist, lx = -my, ly = mx;
       const double delta = ri + rj - dist;

@@ -70,7 +70,7 @@ TEST(PeriodicContact, ThroughTheCornerGivesTheInteriorForceExactly) {
   open.width = 30.0;
   const World walled(open, two_grains(8.75, 8.75, 9.5, 9.375));
 
-  // The force by hand: n from j to i, t = (-n_y, n_x); v_n, v_t as in DESIGN §3. The periodic
+  // The force by hand: n from j to i, t = (-n_y, n_x); v_n, v_t as in docs/model.md. The periodic
   // world evaluates the initial state without advancing the spring (no time has passed), so
   // xi = 0 and F_t = -gamma_s v_t, capped at mu F_n.
   const ContactParams c;

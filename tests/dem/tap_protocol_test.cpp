@@ -31,7 +31,7 @@ bool same_state(const Particles& a, const Particles& b) {
          same_bits(a.fx, b.fx) && same_bits(a.fy, b.fy) && same_bits(a.torque, b.torque);
 }
 
-// The box position and velocity of the tap, written from DESIGN §3: y_b(t) = A sin(2 pi nu t)
+// The box position and velocity of the tap, written from docs/model.md: y_b(t) = A sin(2 pi nu t)
 // for 0 <= t <= 1/(2 nu), then 0.
 BoxState box_at(const TapParams& tap, double g, double t) {
   if (t >= 0.5 / tap.nu) return BoxState{0.0, 0.0};

@@ -1,4 +1,4 @@
-// Runs a tool's body and maps its errors to exit codes (DESIGN §6).
+// Runs a tool's body and maps its errors to exit codes.
 #pragma once
 
 #include <functional>

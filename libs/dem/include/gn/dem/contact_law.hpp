@@ -5,7 +5,7 @@
 
 namespace gn::dem {
 
-/// Parameters of the contact law (DESIGN §3; the paper's values are the defaults).
+/// Parameters of the contact law (docs/model.md; the paper's values are the defaults).
 /// Forces in m g, lengths in d, time in sqrt(d/g). The damping coefficients are forces per
 /// velocity (not per unit mass).
 struct ContactParams {

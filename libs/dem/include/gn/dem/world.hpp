@@ -13,7 +13,7 @@
 
 namespace gn::dem {
 
-/// Parameters of the world (DESIGN §3). Units: d, m, sqrt(d/g).
+/// Parameters of the world (docs/model.md). Units: d, m, sqrt(d/g).
 struct WorldConfig {
   ContactParams contact;  ///< contact law, grain-grain and grain-wall alike
   double dt = 1.0e-4;     ///< time step [sqrt(d/g)]
