@@ -3,12 +3,14 @@
 # calls apt-get when a package is missing. Needs root (or sudo) only in that case.
 set -euo pipefail
 
+# With arguments, installs those packages instead (scripts/setup-slurm.sh uses it).
 packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libboost-program-options-dev libfmt-dev libsqlite3-dev sqlite3
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox fonts-dejavu-core librsvg2-bin python3
 )
+[ $# -gt 0 ] && packages=("$@")
 
 missing=()
 for p in "${packages[@]}"; do
