@@ -10,6 +10,7 @@
 // with all digits, so two builds can be checked to compute the same trajectory.
 #include <cstdint>
 #include <cstdio>
+#include <numbers>
 #include <string_view>
 
 #include "gn/dem/equilibrium.hpp"
@@ -31,6 +32,7 @@ constexpr int kSteps = 2000;
 [[gnu::noinline]] std::uint64_t measure_tap(dem::World& world) {
   dem::TapParams tap;
   tap.gamma = 4.0;
+  tap.nu = dem::kLiteralPaperNu;  // the tap of lammps/in.tap (3183 steps of motion)
   dem::EquilibriumDetector detector(dem::EquilibriumParams{});
   return dem::tap(world, tap, detector).steps;
 }

@@ -6,8 +6,11 @@ gn_add_executable(netan
     command_options.cpp
     export_command.cpp
     file_command.cpp
+    import_command.cpp
+    imported_snapshot.cpp
+    merge_command.cpp
     render_command.cpp
     stored_packing.cpp
     summary_command.cpp
-    transient_command.cpp
-  DEPS gn::network gn::store gn::app Boost::program_options fmt::fmt Threads::Threads)
+    label_command.cpp
+  DEPS gn::network gn::dem gn::store gn::app Boost::program_options fmt::fmt Threads::Threads)

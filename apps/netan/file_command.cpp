@@ -8,6 +8,7 @@
 
 #include "command_options.hpp"
 #include "commands.hpp"
+#include "gn/app/output.hpp"
 #include "gn/core/error.hpp"
 #include "gn/network/csv_packing.hpp"
 #include "gn/network/force_networks.hpp"
@@ -25,7 +26,8 @@ int file_command(int argc, char** argv) {
   if (!parse_options(argc, argv, opts,
                      "Usage: netan file --disks D.csv --contacts C.csv [--periodic LX LY] "
                      "[--fstar SPEC]\n"
-                     "Analyses one packing and prints JSON (see docs/network.md).\n\n",
+                     "Analyses one packing and prints one JSON object on stdout (see\n"
+                     "docs/network.md). One of the two files may be '-', standard input.\n\n",
                      vm))
     return 0;
   o.validate();
@@ -33,12 +35,12 @@ int file_command(int argc, char** argv) {
   if (const auto sides = o.periodic_box()) box = Vec2(sides->first, sides->second);
   network::AnalysisConfig config;
   config.fstars = network::parse_fstar_spec(o.fstar);
-  const std::string& disks = o.disks;
-  const std::string& contacts = o.contacts;
-  const network::CsvPacking packing = network::read_packing_csv_files(disks, contacts, box);
+  app::Input disks_in(o.disks), contacts_in(o.contacts);
+  const network::CsvPacking packing = network::read_packing_csv(
+      disks_in.stream(), disks_in.name(), contacts_in.stream(), contacts_in.name(), box);
   network::SnapshotAnalysis analysis(packing.packing, config);
   analysis.run();
-  fmt::print("{}", network::to_json(analysis.report()));
+  app::write_stdout(network::to_json(analysis.report()));
   return 0;
 }
 

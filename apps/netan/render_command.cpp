@@ -6,7 +6,6 @@
 // The whole packing is drawn, <F_n> is over all its grain-grain contacts. y points up (SVG's
 // y points down, so every y is flipped).
 #include <fmt/format.h>
-#include <fmt/os.h>
 
 #include <algorithm>
 #include <array>
@@ -17,6 +16,7 @@
 
 #include "command_options.hpp"
 #include "commands.hpp"
+#include "gn/app/output.hpp"
 #include "gn/core/error.hpp"
 #include "gn/network/force_networks.hpp"
 #include "gn/network/graph.hpp"
@@ -153,27 +153,23 @@ int render_command(int argc, char** argv) {
   po::variables_map vm;
   if (!parse_options(
           argc, argv, opts,
-          "Usage: netan render --db FILE --snapshot ID [--fstar X] [-o FILE.svg]\n"
+          "Usage: netan render --db FILE --snapshot ID [--fstar X] [-o FILE.svg|-] [-q]\n"
           "Draws the packing (the paper's Fig. 2): grains, contact network (edge width "
-          "proportional\nto F_n), polygons shaded by size, and with --fstar the force network.\n\n",
+          "proportional\nto F_n), polygons shaded by size, and with --fstar the force network.\n"
+          "The SVG replaces the file whole (a failed render leaves no partial file); -o - writes\n"
+          "it on standard output.\n\n",
           vm))
     return 0;
   o.validate();
-  const std::optional<double> threshold = o.fstar;
   const std::string output =
       o.output.empty() ? fmt::format("snapshot_{}.svg", o.snapshot) : o.output;
-  const std::string& db_path = o.db;
-  const std::int64_t snapshot_id = o.snapshot;
 
-  store::Database db(db_path, store::OpenMode::ReadOnly);
-  const store::Snapshot s = store::SnapshotStore(db).read(snapshot_id);
-  const std::string svg = render_svg(s, threshold);
-  try {
-    fmt::output_file(output).print("{}", svg);
-  } catch (const std::exception& e) {
-    runtime_error("cannot write '{}': {}", output, e.what());
-  }
-  fmt::print(stderr, "wrote {}\n", output);
+  app::Output out(output);  // first: an unusable path is refused before the database is read
+  store::Database db(o.db, store::OpenMode::ReadOnly);
+  const store::Snapshot s = store::SnapshotStore(db).read(o.snapshot);
+  out.write(render_svg(s, o.fstar));
+  out.commit();
+  if (!o.quiet && !out.is_stdout()) fmt::print(stderr, "wrote {}\n", out.name());
   return 0;
 }
 

@@ -1,20 +1,26 @@
 // netan summary: per state, n, mean and 95% confidence interval of the paper's quantities.
 //
 // The states, their transients and their statistics are the state_summary view of
-// schemas/004_states.sql, the one definition the pipeline's SQL, its report and users' queries
-// read too; this command only selects an analysis and prints the view's rows.
+// schemas/004_states.sql (with the runs' sweep and role, schemas/007_roles.sql), the one definition
+// the pipeline's SQL, its report and users' queries read too; this command only selects an analysis
+// and prints the view's rows.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <array>
 #include <boost/program_options.hpp>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "command_options.hpp"
 #include "commands.hpp"
+#include "gn/app/json.hpp"
+#include "gn/app/output.hpp"
 #include "gn/core/error.hpp"
 #include "gn/store/database.hpp"
 #include "gn/store/metric_store.hpp"
@@ -51,20 +57,32 @@ struct StateRow {
   double gamma = 0.0;
   std::int64_t state_run = 0, state_seq = 0, discard = 0, n = 0, runs = 0, first_seq = 0,
                last_seq = 0, n_capped = 0;
+  std::string sweep, role;  ///< of the state's run (netan label); empty if unlabelled
   std::array<Stat, kQuantities.size()> stats;
 };
 
 /// The columns of StateRow in its order, which is also the CSV's.
 constexpr const char* kStateColumns =
-    "state_kind, gamma, state_run, state_seq, discard, n, runs, first_seq, last_seq, n_capped";
+    "state_kind, gamma, state_run, state_seq, discard, n, runs, first_seq, last_seq, n_capped, "
+    "sweep, role";
 
-std::vector<StateRow> read_states(store::Database& db, std::int64_t analysis_id) {
+/// Which states to print: those of a sweep, of a role, or every state.
+struct StateFilter {
+  std::optional<std::string> sweep, role;
+};
+
+std::vector<StateRow> read_states(store::Database& db, std::int64_t analysis_id,
+                                  const StateFilter& filter) {
   std::string columns = kStateColumns;
   for (const Quantity& q : kQuantities) columns += fmt::format(", {0}_mean, {0}_ci", q.column);
-  store::Statement st(db, fmt::format("SELECT {} FROM state_summary WHERE analysis_id = ?"
-                                      " ORDER BY state_kind DESC, gamma, state_run, state_seq",
-                                      columns));
+  store::Statement st(db,
+                      fmt::format("SELECT {} FROM state_summary WHERE analysis_id = ?"
+                                  " AND (?2 IS NULL OR sweep = ?2) AND (?3 IS NULL OR role = ?3)"
+                                  " ORDER BY state_kind DESC, gamma, state_run, state_seq",
+                                  columns));
   st.bind(1, analysis_id);
+  if (filter.sweep) st.bind(2, *filter.sweep);
+  if (filter.role) st.bind(3, *filter.role);
   std::vector<StateRow> rows;
   while (st.step()) {
     StateRow r;
@@ -74,6 +92,10 @@ std::vector<StateRow> read_states(store::Database& db, std::int64_t analysis_id)
     for (std::int64_t* v : {&r.state_run, &r.state_seq, &r.discard, &r.n, &r.runs, &r.first_seq,
                             &r.last_seq, &r.n_capped})
       *v = st.column_int(col++);
+    for (std::string* v : {&r.sweep, &r.role}) {
+      if (!st.column_is_null(col)) *v = st.column_text(col);
+      ++col;
+    }
     for (Stat& s : r.stats) {
       s.mean = st.column_double(col++);
       if (!st.column_is_null(col)) s.ci = st.column_double(col);
@@ -84,41 +106,103 @@ std::vector<StateRow> read_states(store::Database& db, std::int64_t analysis_id)
   return rows;
 }
 
-void print_csv(std::int64_t analysis_id, const std::vector<StateRow>& states) {
-  std::string header = fmt::format("analysis_id,{}", kStateColumns);
-  std::erase(header, ' ');
-  for (const Quantity& q : kQuantities) header += fmt::format(",{0}_mean,{0}_ci", q.column);
-  fmt::print("{}\n", header);
+/// One field of a state's row: a column of --csv and a key of --json.
+struct Cell {
+  std::string name;
+  std::variant<double, std::string> value;  ///< NaN: undefined (empty in CSV, null in JSON)
+};
+
+/// A state's row, in the order of kStateColumns, then sweep and role, then mean and CI of each
+/// quantity; its names (also of an empty row) are the CSV header.
+std::vector<Cell> state_cells(std::int64_t analysis_id, const StateRow& s) {
+  const auto number = [](std::int64_t v) { return static_cast<double>(v); };
+  std::vector<Cell> row = {{"analysis_id", number(analysis_id)},
+                           {"state_kind", s.kind},
+                           {"gamma", s.gamma},
+                           {"state_run", number(s.state_run)},
+                           {"state_seq", number(s.state_seq)},
+                           {"discard", number(s.discard)},
+                           {"n", number(s.n)},
+                           {"runs", number(s.runs)},
+                           {"first_seq", number(s.first_seq)},
+                           {"last_seq", number(s.last_seq)},
+                           {"n_capped", number(s.n_capped)},
+                           {"sweep", s.sweep},
+                           {"role", s.role}};
+  for (std::size_t q = 0; q < kQuantities.size(); ++q) {
+    const Stat& st = s.stats[q];
+    row.push_back({fmt::format("{}_mean", kQuantities[q].column), st.mean});
+    row.push_back({fmt::format("{}_ci", kQuantities[q].column),
+                   st.ci.value_or(std::numeric_limits<double>::quiet_NaN())});
+  }
+  return row;
+}
+
+std::string csv_value(const Cell& c) {
+  if (const auto* text = std::get_if<std::string>(&c.value)) return *text;
+  const double v = std::get<double>(c.value);
+  return std::isnan(v) ? std::string() : fmt::format("{}", v);
+}
+
+std::string json_value(const Cell& c) {
+  if (const auto* text = std::get_if<std::string>(&c.value)) return app::json_string(*text);
+  return app::json_number(std::get<double>(c.value));
+}
+
+/// A header line, then one line per state.
+void print_csv(app::Output& out, std::int64_t analysis_id, const std::vector<StateRow>& states) {
+  std::vector<std::string> header;
+  for (const Cell& c : state_cells(analysis_id, StateRow{})) header.push_back(c.name);
+  out.print("{}\n", fmt::join(header, ","));
   for (const StateRow& s : states) {
-    std::string line =
-        fmt::format("{},{},{},{},{},{},{},{},{},{},{}", analysis_id, s.kind, s.gamma, s.state_run,
-                    s.state_seq, s.discard, s.n, s.runs, s.first_seq, s.last_seq, s.n_capped);
-    for (const Stat& st : s.stats)
-      line += fmt::format(",{},{}", st.mean, st.ci ? fmt::format("{}", *st.ci) : std::string());
-    fmt::print("{}\n", line);
+    std::vector<std::string> line;
+    for (const Cell& c : state_cells(analysis_id, s)) line.push_back(csv_value(c));
+    out.print("{}\n", fmt::join(line, ","));
   }
 }
 
-void print_table(const store::AnalysisRecord& analysis, const std::vector<StateRow>& states) {
-  fmt::print(
+/// An array of one object per state, with the CSV's columns as keys.
+void print_json(app::Output& out, std::int64_t analysis_id, const std::vector<StateRow>& states) {
+  out.write("[");
+  const char* separator = "";
+  for (const StateRow& s : states) {
+    std::vector<std::string> fields;
+    for (const Cell& c : state_cells(analysis_id, s))
+      fields.push_back(fmt::format("{}: {}", app::json_string(c.name), json_value(c)));
+    out.print("{}\n  {{{}}}", separator, fmt::join(fields, ", "));
+    separator = ",";
+  }
+  out.write(states.empty() ? "]\n" : "\n]\n");
+}
+
+std::string state_name(const StateRow& s) {
+  if (s.kind == "tapped")
+    return fmt::format("tapped, run {}, Gamma = {}, taps after the first {}", s.state_run, s.gamma,
+                       s.discard);
+  if (s.kind == "imported")
+    return fmt::format("imported, run {}, frames after the first {}", s.state_run, s.discard);
+  return fmt::format("compressed, requested phi no. {} of {} run(s) from run {}", s.state_seq,
+                     s.runs, s.state_run);
+}
+
+void print_table(app::Output& out, const store::AnalysisRecord& analysis,
+                 const std::vector<StateRow>& states) {
+  out.print(
       "analysis {}: {}\nmean ± 95% CI (1.96 s/sqrt(n) over the state's snapshots; successive "
       "taps are correlated, so the true uncertainty is larger)\n",
       analysis.analysis_id, analysis.params);
   for (const StateRow& s : states) {
-    const std::string state =
-        s.kind == "tapped"
-            ? fmt::format("tapped, run {}, Gamma = {}, taps after the first {}", s.state_run,
-                          s.gamma, s.discard)
-            : fmt::format("compressed, requested phi no. {} of {} run(s) from run {}", s.state_seq,
-                          s.runs, s.state_run);
-    fmt::print("\n{}  n = {} (seq {}..{})\n", state, s.n, s.first_seq, s.last_seq);
+    const std::string label =
+        s.sweep.empty() ? std::string() : fmt::format("  [sweep {}, {}]", s.sweep, s.role);
+    out.print("\n{}  n = {} (seq {}..{}){}\n", state_name(s), s.n, s.first_seq, s.last_seq,
+              label);
     for (std::size_t q = 0; q < kQuantities.size(); ++q) {
       const Stat& st = s.stats[q];
-      fmt::print("  {:<12} {:>12.6g} ± {:<10}\n", kQuantities[q].label, st.mean,
-                 st.ci ? fmt::format("{:.3g}", *st.ci) : std::string("-"));
+      out.print("  {:<12} {:>12.6g} ± {:<10}\n", kQuantities[q].label, st.mean,
+                st.ci ? fmt::format("{:.3g}", *st.ci) : std::string("-"));
     }
   }
-  if (states.empty()) fmt::print("\nno analysed snapshots after the transients\n");
+  if (states.empty()) out.print("\nno analysed snapshots after the transients\n");
 }
 
 }  // namespace
@@ -129,35 +213,44 @@ int summary_command(int argc, char** argv) {
   po::variables_map vm;
   if (!parse_options(
           argc, argv, opts,
-          "Usage: netan summary --db FILE [--analysis ID] [--csv]\n"
+          "Usage: netan summary --db FILE [--analysis ID] [--sweep NAME] [--role ROLE]\n"
+          "                     [--csv | --json]\n"
           "Per state (a tapsim run after its transient, or the packings of one requested phi\n"
           "pooled over the compress seeds): n, mean and 95% confidence interval of phi, <k>,\n"
           "<l>, D, polygon counts (full contact network) and the trace of Sigma: the\n"
           "state_summary view. A run's transient is its first 500 taps unless netan transient\n"
-          "set another; the deposit (seq 0) is never counted.\n\n",
+          "set another; the deposit (seq 0) is never counted. --sweep and --role select the\n"
+          "states whose run netan label labelled so (a compressed state: its lowest run).\n"
+          "On stdout: a table, or with --csv a header line and one line per state, or with\n"
+          "--json a JSON array of one object per state with the CSV's columns as keys (an\n"
+          "undefined CI, n < 2: empty in CSV, null in JSON).\n\n",
           vm))
     return 0;
   o.validate();
-  const std::string& db_path = o.db;
 
-  store::Database db(db_path, store::OpenMode::ReadOnly);
+  const StateFilter filter{o.sweep, o.role};
+  store::Database db(o.db, store::OpenMode::ReadOnly);
   store::MetricStore metrics(db);
   std::optional<store::AnalysisRecord> analysis;
   if (o.analysis) {
     analysis = metrics.get_analysis(*o.analysis);
     if (!analysis)
-      usage_error("--analysis {}: database '{}' has no analysis {}", *o.analysis, db_path,
+      usage_error("--analysis {}: database '{}' has no analysis {}", *o.analysis, o.db,
                   *o.analysis);
   } else {
     const auto all = metrics.analyses();
-    if (all.empty()) usage_error("database '{}' has no analyses: run netan analyze", db_path);
+    if (all.empty()) usage_error("database '{}' has no analyses: run netan analyze", o.db);
     analysis = all.back();
   }
-  const auto states = read_states(db, analysis->analysis_id);
+  const auto states = read_states(db, analysis->analysis_id, filter);
+  app::Output out("-");
   if (o.csv)
-    print_csv(analysis->analysis_id, states);
+    print_csv(out, analysis->analysis_id, states);
+  else if (o.json)
+    print_json(out, analysis->analysis_id, states);
   else
-    print_table(*analysis, states);
+    print_table(out, *analysis, states);
+  out.close();
   return 0;
 }
 

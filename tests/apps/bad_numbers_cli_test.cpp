@@ -16,9 +16,9 @@
 namespace gn {
 namespace {
 
-using testing::count_lines;
-using testing::run_process;
-using testing::TempDir;
+using test::count_lines;
+using test::run_process;
+using test::TempDir;
 
 /// The probes. 2^31 wraps a 32-bit int; 2^64 + 1 wraps a 64-bit unsigned; 1e400 is beyond a
 /// double; "4x" and "1,5" are numbers followed by junk.
@@ -98,7 +98,11 @@ const std::map<std::string, std::vector<NumericOption>> kNetanOptions = {
     {"summary", {{"analysis", {}}}},
     {"export", {{"snapshot", {}}}},
     {"render", {{"snapshot", {}}, {"fstar", {"0"}}}},
-    {"file", {}}};
+    {"file", {}},
+    // A transient of 0 or 2^31 taps is a real request.
+    {"transient", {{"discard", {"0", "2147483648"}}, {"run", {}}}},
+    {"label", {{"discard", {"0", "2147483648"}}, {"run", {}}, {"stage", {"2147483648"}}}},
+    {"import", {{"radius", {}}}}};
 
 std::vector<Case> cases_of(const std::string& tool, const std::vector<NumericOption>& options) {
   std::vector<Case> out;
@@ -138,12 +142,20 @@ std::vector<std::string> command(const Case& c, const std::string& db, const Tem
     argv = {GN_NETAN, sub};
     if (sub == "file") {
       argv.insert(argv.end(), {"--disks", dir.file("d.csv"), "--contacts", dir.file("c.csv")});
+    } else if (sub == "import") {
+      argv.insert(argv.end(),
+                  {"--db", db, "--format", "csv", "-q", dir.file("d.csv"), dir.file("c.csv")});
     } else {
       argv.insert(argv.end(), {"--db", db});
       if (sub == "export") argv.insert(argv.end(), {"--format", "csv", "-o", dir.file("x")});
       if (sub == "render") argv.insert(argv.end(), {"-o", dir.file("x.svg")});
       if ((sub == "export" || sub == "render") && c.option != "snapshot")
         argv.insert(argv.end(), {"--snapshot", "1"});
+      if (sub == "label") argv.insert(argv.end(), {"--sweep", "s", "--role", "anneal"});
+      if (sub == "label" && c.option != "stage") argv.insert(argv.end(), {"--stage", "1"});
+      if (sub == "transient" && c.option != "discard") argv.insert(argv.end(), {"--discard", "1"});
+      if ((sub == "label" || sub == "transient") && c.option != "run")
+        argv.insert(argv.end(), {"--run", "1"});
     }
   }
   argv.push_back("--" + c.option);
@@ -165,8 +177,8 @@ class BadNumbers : public ::testing::TestWithParam<Case> {
               0);
     ASSERT_EQ(run_process({GN_NETAN, "analyze", "--db", db, "-q"}, dir_->file("setup")).exit_code,
               0);
-    gn::testing::write_bytes(dir_->file("d.csv"), "id,x,y,r\n0,0,0,0.5\n1,1,0,0.5\n");
-    gn::testing::write_bytes(dir_->file("c.csv"), "i,j,fn\n0,1,1\n");
+    gn::test::write_bytes(dir_->file("d.csv"), "id,x,y,r\n0,0,0,0.5\n1,1,0,0.5\n");
+    gn::test::write_bytes(dir_->file("c.csv"), "i,j,fn\n0,1,1\n");
   }
   static void TearDownTestSuite() {
     delete dir_;
@@ -176,7 +188,7 @@ class BadNumbers : public ::testing::TestWithParam<Case> {
 };
 TempDir* BadNumbers::dir_ = nullptr;
 
-void expect_refused(const Case& c, const testing::ProcessResult& r) {
+void expect_refused(const Case& c, const test::ProcessResult& r) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("--" + c.option), std::string::npos) << r.err;
@@ -185,17 +197,20 @@ void expect_refused(const Case& c, const testing::ProcessResult& r) {
 TEST_P(BadNumbers, RefusedWithOneLineAndTheDatabaseUnchanged) {
   const Case& c = GetParam();
   const std::string db = dir_->file("r.db");
-  const std::string before = gn::testing::read_bytes(db);
+  const std::string before = gn::test::read_bytes(db);
   const auto r = run_process(command(c, db, *dir_), dir_->file("case"));
   expect_refused(c, r);
-  EXPECT_TRUE(gn::testing::read_bytes(db) == before) << "the database changed";
+  EXPECT_TRUE(gn::test::read_bytes(db) == before) << "the database changed";
   EXPECT_FALSE(std::filesystem::exists(dir_->file("x_disks.csv")));
   EXPECT_FALSE(std::filesystem::exists(dir_->file("x.svg")));
 }
 
 TEST_P(BadNumbers, RefusedWithoutCreatingADatabase) {
   const Case& c = GetParam();
-  if (c.tool.rfind("netan", 0) == 0) GTEST_SKIP() << "netan never creates a database";
+  // Of netan's subcommands only import creates a database (the others need one or only read:
+  // database_rule_cli_test).
+  if (c.tool.rfind("netan", 0) == 0 && c.tool != "netan import")
+    GTEST_SKIP() << c.tool << " never creates a database";
   static int serial = 0;  // a path per case: one wrongly created file must not fail the rest
   const std::string db = dir_->file("absent" + std::to_string(++serial) + ".db");
   const auto r = run_process(command(c, db, *dir_), dir_->file("case"));

@@ -15,8 +15,8 @@
 namespace gn {
 namespace {
 
-using testing::Process;
-using testing::TempDir;
+using test::Process;
+using test::TempDir;
 
 /// Repetitions of each race: the creation race lost about one try in three before it was fixed.
 constexpr int kRepetitions = 8;
@@ -34,12 +34,12 @@ std::int64_t scalar(const std::string& db, const std::string& sql) {
 }
 
 /// Starts every command at once and waits for all of them.
-std::vector<testing::ProcessResult> run_together(const std::vector<std::vector<std::string>>& argv,
+std::vector<test::ProcessResult> run_together(const std::vector<std::vector<std::string>>& argv,
                                                  const TempDir& dir) {
   std::vector<std::unique_ptr<Process>> running;
   for (std::size_t k = 0; k < argv.size(); ++k)
     running.push_back(std::make_unique<Process>(argv[k], dir.file(fmt::format("p{}", k))));
-  std::vector<testing::ProcessResult> results;
+  std::vector<test::ProcessResult> results;
   for (auto& p : running) results.push_back(p->wait());
   return results;
 }
@@ -87,14 +87,14 @@ TEST(Concurrency, IdenticalTapsimsStartTheRunOnce) {
 TEST(Concurrency, TwoIdenticalAnalysesAtOnceBothSucceedWithCompleteTables) {
   TempDir dir;
   const std::string db = dir.file("bed.db");
-  ASSERT_EQ(testing::run_process({GN_TAPSIM, "--db", db, "--n", "16", "--width", "4.39", "--gamma",
+  ASSERT_EQ(test::run_process({GN_TAPSIM, "--db", db, "--n", "16", "--width", "4.39", "--gamma",
                                   "3", "--taps", "12", "-q"},
                                  dir.file("bed"))
                 .exit_code,
             0);
   const std::string serial = dir.file("serial.db");
   std::filesystem::copy_file(db, serial);
-  ASSERT_EQ(testing::run_process({GN_NETAN, "analyze", "--db", serial, "-q", "-j", "1"},
+  ASSERT_EQ(test::run_process({GN_NETAN, "analyze", "--db", serial, "-q", "-j", "1"},
                                  dir.file("serial"))
                 .exit_code,
             0);

@@ -20,9 +20,9 @@
 namespace gn {
 namespace {
 
-using testing::count_lines;
-using testing::run_process;
-using testing::TempDir;
+using test::count_lines;
+using test::run_process;
+using test::TempDir;
 
 std::vector<std::string> tapsim(const std::string& db, std::vector<std::string> extra) {
   std::vector<std::string> argv = {GN_TAPSIM, "--db", db, "--n", "16", "--width", "4.39", "-q"};
@@ -63,10 +63,10 @@ TEST_P(RefusedCommand, CreatesAndChangesNothing) {
   TempDir dir;
   const Refusal& c = GetParam();
   std::string db = dir.file("r.db");
-  if (c.db_state == "empty") gn::testing::write_bytes(db, "");
+  if (c.db_state == "empty") gn::test::write_bytes(db, "");
   if (c.db_state == "bed") db = make_bed(dir, "r.db");
   const bool existed = std::filesystem::exists(db);
-  const std::string before = existed ? gn::testing::read_bytes(db) : "";
+  const std::string before = existed ? gn::test::read_bytes(db) : "";
   const auto files_before = files_in(dir.file(""));
   std::vector<std::string> argv;
   for (const auto& a : c.argv) argv.push_back(a == "{DB}" ? db : a == "{DIR}" ? dir.file("") : a);
@@ -77,7 +77,7 @@ TEST_P(RefusedCommand, CreatesAndChangesNothing) {
   EXPECT_NE(r.err.find(c.mentions), std::string::npos) << r.err;
   EXPECT_EQ(std::filesystem::exists(db), existed);
   if (existed) {
-    EXPECT_TRUE(gn::testing::read_bytes(db) == before) << "the database changed";
+    EXPECT_TRUE(gn::test::read_bytes(db) == before) << "the database changed";
   }
   EXPECT_EQ(files_in(dir.file("")), files_before);  // no side files, no outputs
 }
@@ -92,6 +92,20 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{{GN_COMPRESS, "--db", "{DB}", "--resume", "2"}, "absent", "--resume 2"},
         Refusal{{GN_NETAN, "analyze", "--db", "{DB}"}, "absent", "does not exist"},
         Refusal{{GN_NETAN, "summary", "--db", "{DB}"}, "absent", "does not exist"},
+        Refusal{
+            {GN_NETAN, "transient", "--db", "{DB}", "--discard", "1"}, "absent", "does not exist"},
+        Refusal{{GN_NETAN, "label", "--db", "{DB}", "--sweep", "s", "--role", "reference", "--run",
+                 "1"},
+                "absent",
+                "does not exist"},
+        // Commands that may create one do not when their input is refused.
+        Refusal{{GN_NETAN, "import", "--db", "{DB}", "--format", "csv", "/nonexistent/d.csv",
+                 "/nonexistent/c.csv"},
+                "absent",
+                "cannot open input file"},
+        Refusal{{GN_NETAN, "merge", "--into", "{DB}", "/nonexistent/shard.db"},
+                "absent",
+                "does not exist"},
         // A 0-byte file is not a results database: nobody writes a schema into it but a
         // command that starts a run.
         Refusal{{GN_NETAN, "analyze", "--db", "{DB}"}, "empty", "is empty"},
@@ -100,6 +114,25 @@ INSTANTIATE_TEST_SUITE_P(
                 "empty",
                 "is empty"},
         Refusal{{GN_TAPSIM, "--db", "{DB}", "--resume", "1"}, "empty", "is empty"},
+        Refusal{{GN_NETAN, "transient", "--db", "{DB}", "--discard", "1"}, "empty", "is empty"},
+        // A refused label: the run does not exist, or the role is unknown.
+        Refusal{{GN_NETAN, "label", "--db", "{DB}", "--sweep", "s", "--role", "measurement",
+                 "--run", "1", "99"},
+                "bed",
+                "--run 99"},
+        Refusal{
+            {GN_NETAN, "label", "--db", "{DB}", "--sweep", "s", "--role", "measured", "--run", "1"},
+            "bed",
+            "--role 'measured'"},
+        // An unusable output path is the user's: exit 2, nothing written.
+        Refusal{
+            {GN_NETAN, "render", "--db", "{DB}", "--snapshot", "1", "-o", "/nonexistent/dir/x.svg"},
+            "bed",
+            "/nonexistent/dir"},
+        Refusal{
+            {GN_NETAN, "export", "--db", "{DB}", "--snapshot", "1", "--format", "csv", "-o", "-"},
+            "bed",
+            "--table"},
         // Strict command lines: stray words, a directory as --config, a missing --config.
         Refusal{tapsim("{DB}", {"--gamma", "4", "8"}), "absent", "unexpected word '8'"},
         Refusal{tapsim("{DB}", {"--gamma", "4", "8"}), "bed", "unexpected word '8'"},
@@ -107,6 +140,8 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{{GN_NETAN, "analyze", "--db", "{DB}", "extra"}, "bed", "'extra'"},
         Refusal{{GN_NETAN, "summary", "--db", "{DB}", "extra"}, "bed", "'extra'"},
         Refusal{{GN_NETAN, "render", "--db", "{DB}", "--snapshot", "1", "extra"}, "bed", "'extra'"},
+        Refusal{
+            {GN_NETAN, "transient", "--db", "{DB}", "--discard", "1", "extra"}, "bed", "'extra'"},
         Refusal{tapsim("{DB}", {"--config", "{DIR}"}), "absent", "not a regular file"},
         Refusal{{GN_COMPRESS, "--db", "{DB}", "--config", "{DIR}"}, "bed", "not a regular file"},
         Refusal{tapsim("{DB}", {"--config", "/nonexistent/x.cfg"}), "absent", "no such file"},
@@ -130,15 +165,15 @@ TEST(DatabaseRule, ResumingADamagedDatabaseIsRefusedBeforeAnythingIsWritten) {
     d.exec("PRAGMA wal_checkpoint(TRUNCATE)");
   }
   // Damage the last page (particle or contact rows), not the header or the runs table.
-  std::string bytes = gn::testing::read_bytes(db);
+  std::string bytes = gn::test::read_bytes(db);
   ASSERT_GT(bytes.size(), 8u * 4096u);
   std::fill(bytes.end() - 4096, bytes.end() - 16, '\xa5');
-  gn::testing::write_bytes(db, bytes);
+  gn::test::write_bytes(db, bytes);
   const auto r = run_process({GN_TAPSIM, "--db", db, "--resume", "1", "-q"}, dir.file("b"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("is damaged"), std::string::npos) << r.err;
-  EXPECT_TRUE(gn::testing::read_bytes(db) == bytes)
+  EXPECT_TRUE(gn::test::read_bytes(db) == bytes)
       << "the database changed";  // host and pid not rewritten
 }
 
@@ -171,14 +206,14 @@ TEST(DatabaseRule, TheAdviceForAnUnstampedSchemaWorks) {
     d.exec("PRAGMA user_version = 0");
     d.exec("PRAGMA wal_checkpoint(TRUNCATE)");
   }
-  const std::string before = gn::testing::read_bytes(db);
+  const std::string before = gn::test::read_bytes(db);
   for (const std::vector<std::string>& argv :
        {std::vector<std::string>{GN_NETAN, "summary", "--db", db},
         tapsim(db, {"--gamma", "5", "--taps", "1"})}) {
     const auto r = run_process(argv, dir.file("a"));
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << r.err;
-    EXPECT_TRUE(gn::testing::read_bytes(db) == before) << "the database changed";
+    EXPECT_TRUE(gn::test::read_bytes(db) == before) << "the database changed";
   }
   // Follow the advice (set the version it names, with sqlite3 as a user would): then the
   // database takes a new run, which a wrong version (a migration run twice) would not.
@@ -208,7 +243,7 @@ TEST(DatabaseRule, AReadOnlyArchiveIsReadWithoutSideFiles) {
   ASSERT_EQ(chmod(copy.c_str(), 0444), 0);
   ASSERT_EQ(chmod(archive.c_str(), 0555), 0);
   ASSERT_EQ(chmod(out.c_str(), 0777), 0);
-  const std::string before = gn::testing::read_bytes(copy);
+  const std::string before = gn::test::read_bytes(copy);
   // Root ignores file modes: the tools then run as an unprivileged user.
   const std::vector<std::vector<std::string>> commands = {
       {GN_NETAN, "summary", "--db", copy},
@@ -216,11 +251,11 @@ TEST(DatabaseRule, AReadOnlyArchiveIsReadWithoutSideFiles) {
       {GN_NETAN, "export", "--db", copy, "--snapshot", "2", "--format", "csv", "-o", out + "/x"},
       {GN_NETAN, "render", "--db", copy, "--snapshot", "2", "-o", out + "/x.svg"}};
   for (const auto& argv : commands) {
-    const auto r = testing::run_process_as_unprivileged(argv, out + "/log");
+    const auto r = test::run_process_as_unprivileged(argv, out + "/log");
     EXPECT_EQ(r.exit_code, 0) << argv[1] << ": " << r.err;
     EXPECT_EQ(files_in(archive), std::vector<std::string>{"bed.db"}) << argv[1];
   }
-  EXPECT_TRUE(gn::testing::read_bytes(copy) == before) << "the database changed";
+  EXPECT_TRUE(gn::test::read_bytes(copy) == before) << "the database changed";
   chmod(archive.c_str(), 0755);
 }
 

@@ -25,17 +25,17 @@
 namespace gn {
 namespace {
 
-using testing::run_process;
+using test::run_process;
 
-using gn::testing::TempDir;
+using gn::test::TempDir;
 
-std::string bytes_of(const std::string& path) { return gn::testing::read_bytes(path); }
+std::string bytes_of(const std::string& path) { return gn::test::read_bytes(path); }
 
 int count_lines(const std::string& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
 }
 
-testing::ProcessResult netan(const TempDir& dir, std::vector<std::string> args) {
+test::ProcessResult netan(const TempDir& dir, std::vector<std::string> args) {
   args.insert(args.begin(), GN_NETAN);
   return run_process(args, dir.file("netan"));
 }
@@ -210,7 +210,8 @@ TEST(NetanAnalyze, HexagonMatchesAnIndependentComputation) {
   EXPECT_EQ(n.diameter, 2);
   EXPECT_EQ(n.mean_fn, 18.0 / 12.0);  // the hexagon is in the default force slab 5..15
 
-  // Sigma from its definition: each grain of the region, each of its contacts, r (x) F.
+  // Sigma from its definition: each grain of the region, each of its contacts, -r (x) F
+  // (compression positive).
   double sxx = 0, sxy = 0, syx = 0, syy = 0;
   for (const store::ContactRow& c : hex.contacts) {
     for (const std::int64_t g : {c.i, c.j}) {
@@ -229,17 +230,17 @@ TEST(NetanAnalyze, HexagonMatchesAnIndependentComputation) {
       const double sign = g == c.i ? 1.0 : -1.0;
       const double fx = sign * c.fn * nx / len, fy = sign * c.fn * ny / len;
       const double rx = c.cx - p.x, ry = c.cy - p.y;
-      sxx += rx * fx;
-      sxy += rx * fy;
-      syx += ry * fx;
-      syy += ry * fy;
+      sxx -= rx * fx;
+      sxy -= rx * fy;
+      syx -= ry * fx;
+      syy -= ry * fy;
     }
   }
   EXPECT_NEAR(n.sigma_xx, sxx, 1e-12);
   EXPECT_NEAR(n.sigma_xy, sxy, 1e-12);
   EXPECT_NEAR(n.sigma_yx, syx, 1e-12);
   EXPECT_NEAR(n.sigma_yy, syy, 1e-12);
-  EXPECT_NEAR(n.sigma_trace, -(6 * 2.0 + 6 * 1.0) - 1.5, 1e-12);  // -sum fn |r|, |r| = 1/2
+  EXPECT_NEAR(n.sigma_trace, (6 * 2.0 + 6 * 1.0) + 1.5, 1e-12);  // sum fn |r|, |r| = 1/2
   EXPECT_EQ(n.sigma_trace, n.sigma_xx + n.sigma_yy);
 
   // Polygons: 6 triangles, each with two spokes and one rim edge.
@@ -377,9 +378,9 @@ TEST(NetanAnalyze, APeriodicSnapshotUsesTheTorusAndTheWholeBox) {
   EXPECT_EQ(m->polygons[0].fstar, store::kContactNetworkFstar);
   EXPECT_EQ(m->polygons[0].sides, 4);
   EXPECT_EQ(m->polygons[0].count, 16);
-  // Each contact gives -fn n (x) n (both grains, |r| = 1/2): 16 along x, 16 along y.
-  EXPECT_NEAR(m->network.sigma_xx, -16.0, 1e-12);
-  EXPECT_NEAR(m->network.sigma_yy, -16.0, 1e-12);
+  // Each contact gives fn n (x) n (both grains, |r| = 1/2): 16 along x, 16 along y.
+  EXPECT_NEAR(m->network.sigma_xx, 16.0, 1e-12);
+  EXPECT_NEAR(m->network.sigma_yy, 16.0, 1e-12);
   EXPECT_NEAR(m->network.sigma_xy, 0.0, 1e-12);
 }
 
@@ -423,7 +424,8 @@ INSTANTIATE_TEST_SUITE_P(
 INSTANTIATE_TEST_SUITE_P(
     Summary, NetanBadInput,
     ::testing::Values(BadInput{{"summary", "--db", "DB", "--analysis", "7"}, "analysis 7"},
-                      BadInput{{"summary", "--db", "DB", "--discard", "2"}, "discard"}));
+                      BadInput{{"summary", "--db", "DB", "--discard", "2"}, "discard"},
+                      BadInput{{"summary", "--db", "DB", "--role", "warmup"}, "warmup"}));
 
 INSTANTIATE_TEST_SUITE_P(
     Transient, NetanBadInput,
@@ -431,6 +433,31 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{{"transient", "--db", "DB"}, "discard"},
                       BadInput{{"transient", "--db", "DB", "--discard", "2", "--run", "99"},
                                "run 99"}));
+
+INSTANTIATE_TEST_SUITE_P(
+    Label, NetanBadInput,
+    ::testing::Values(
+        BadInput{{"label", "--db", "DB", "--sweep", "s", "--role", "warmup", "--run", "1"},
+                 "warmup"},
+        BadInput{{"label", "--db", "DB", "--sweep", "s", "--role", "warmup", "--replace"},
+                 "warmup"},
+        BadInput{{"label", "--db", "DB", "--sweep", "", "--role", "measurement", "--run", "1"},
+                 "sweep"},
+        BadInput{{"label", "--db", "DB", "--sweep", "s", "--role", "anneal", "--run", "1"},
+                 "stage"},
+        BadInput{{"label", "--db", "DB", "--sweep", "s", "--role", "anneal", "--stage", "0",
+                  "--run", "1"},
+                 "stage"},
+        BadInput{{"label", "--db", "DB", "--sweep", "s", "--role", "measurement", "--stage", "2",
+                  "--run", "1"},
+                 "stage"},
+        BadInput{{"label", "--db", "DB", "--sweep", "s", "--role", "measurement", "--discard", "-3",
+                  "--run", "1"},
+                 "--discard"},
+        BadInput{{"label", "--db", "DB", "--sweep", "s", "--role", "measurement", "--run", "99"},
+                 "run 99"},
+        BadInput{{"label", "--db", "DB", "--sweep", "s", "--role", "measurement"}, "--run"},
+        BadInput{{"label", "--db", "DB", "--role", "measurement", "--run", "1"}, "sweep"}));
 
 INSTANTIATE_TEST_SUITE_P(
     Export, NetanBadInput,
@@ -573,6 +600,77 @@ TEST_F(NetanDb, SummaryMeansAndIntervalsMatchTheStoredRows) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* label : {"analysis 1", "phi", "<k>", "<l>", "D", "8+ polygons", "Sigma trace"})
     EXPECT_NE(r.out.find(label), std::string::npos) << label;
+}
+
+/// The rows of sweep_runs as text, in run order (NULL as "-").
+std::string labels_of(const std::string& db) {
+  store::Database d(db, store::OpenMode::ReadOnly);
+  store::Statement st(d,
+                      "SELECT run_id, coalesce(sweep, '-'), coalesce(role, '-'),"
+                      " coalesce(stage, '-'), coalesce(discard, '-') FROM sweep_runs"
+                      " ORDER BY run_id");
+  std::string out;
+  while (st.step())
+    out += fmt::format("{} {} {} {} {}\n", st.column_int(0), st.column_text(1), st.column_text(2),
+                       st.column_text(3), st.column_text(4));
+  return out;
+}
+
+TEST_F(NetanDb, LabelRecordsSweepRoleAndTransientAndSummarySelectsByThem) {
+  const std::string db = copy_of_bed();
+  ASSERT_EQ(netan(dir_, {"analyze", "--db", db, "-q"}).exit_code, 0);
+  const std::vector<std::string> label = {"label",  "--db",        db,          "--sweep", "quick",
+                                          "--role", "measurement", "--discard", "2",       "--run",
+                                          "1"};
+  auto r = netan(dir_, label);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(labels_of(db), "1 quick measurement - 2\n");
+  // Labelling again with the same arguments changes nothing.
+  ASSERT_EQ(netan(dir_, label).exit_code, 0);
+  EXPECT_EQ(labels_of(db), "1 quick measurement - 2\n");
+
+  // netan summary selects the state by its sweep and role: taps 3..8.
+  r = netan(dir_, {"summary", "--db", db, "--csv", "--sweep", "quick", "--role", "measurement"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto rows = parse_csv(r.out);
+  ASSERT_EQ(rows.size(), 1u) << r.out;
+  EXPECT_EQ(rows[0].at("sweep"), "quick");
+  EXPECT_EQ(rows[0].at("role"), "measurement");
+  EXPECT_EQ(rows[0].at("n"), "6");
+  for (const std::vector<std::string>& other :
+       {std::vector<std::string>{"--sweep", "paper"}, {"--role", "anneal"}}) {
+    std::vector<std::string> args = {"summary", "--db", db, "--csv"};
+    args.insert(args.end(), other.begin(), other.end());
+    r = netan(dir_, args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(parse_csv(r.out).empty()) << other[1] << ": " << r.out;
+  }
+  r = netan(dir_, {"summary", "--db", db, "--sweep", "quick"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("[sweep quick, measurement]"), std::string::npos) << r.out;
+
+  // A refused label (bad role) exits 2 and leaves the labels as they were.
+  r = netan(dir_, {"label", "--db", db, "--sweep", "other", "--role", "measured", "--run", "1"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(labels_of(db), "1 quick measurement - 2\n");
+
+  // A new label replaces the role and keeps the transient; --stage numbers the chain.
+  ASSERT_EQ(netan(dir_, {"label", "--db", db, "--sweep", "quick", "--role", "anneal", "--stage",
+                         "3", "--run", "1"})
+                .exit_code,
+            0);
+  EXPECT_EQ(labels_of(db), "1 quick anneal 3 2\n");
+  // --replace without runs clears the sweep's runs of that role; the transient stays.
+  ASSERT_EQ(netan(dir_, {"label", "--db", db, "--sweep", "quick", "--role", "anneal", "--replace"})
+                .exit_code,
+            0);
+  EXPECT_EQ(labels_of(db), "1 - - - 2\n");
+  r = netan(dir_, {"summary", "--db", db, "--csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  rows = parse_csv(r.out);
+  ASSERT_EQ(rows.size(), 1u) << r.out;
+  EXPECT_EQ(rows[0].at("sweep"), "");
+  EXPECT_EQ(rows[0].at("n"), "6");
 }
 
 // --- export --------------------------------------------------------------------------------
@@ -720,7 +818,7 @@ TEST_F(NetanDb, ExtxyzAndLammpsFilesHaveOneLinePerGrainAndContact) {
   ASSERT_EQ(local.size(), 9 + pairs);
   EXPECT_EQ(local[2], "ITEM: NUMBER OF ENTRIES");
   EXPECT_EQ(local[3], std::to_string(pairs));
-  EXPECT_EQ(local[8], "ITEM: ENTRIES c_1[1] c_1[2] c_1[3] c_1[4]");
+  EXPECT_EQ(local[8], "ITEM: ENTRIES id1 id2 fn ft");  // the names netan import reads
   const auto entry = split(local[9], ' ');
   ASSERT_EQ(entry.size(), 4u);
   const auto pair = std::find_if(s.contacts.begin(), s.contacts.end(),

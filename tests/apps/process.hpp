@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace gn::testing {
+namespace gn::test {
 
 struct ProcessResult {
   int exit_code = -1;  ///< -1 if killed by a signal
@@ -108,4 +108,4 @@ inline ProcessResult run_process_as_unprivileged(const std::vector<std::string>&
   return p.wait();
 }
 
-}  // namespace gn::testing
+}  // namespace gn::test

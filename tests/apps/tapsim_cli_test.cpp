@@ -14,25 +14,25 @@
 #include <sstream>
 #include <thread>
 
+#include "db_dump.hpp"
 #include "gn/store/database.hpp"
 #include "gn/store/run_store.hpp"
 #include "gn/store/snapshot_store.hpp"
-#include "db_dump.hpp"
 #include "process.hpp"
 #include "temp_dir.hpp"
 
 namespace gn {
 namespace {
 
-using testing::dump;
-using testing::expect_identical;
-using testing::Process;
-using testing::stored_snapshots;
-using testing::run_process;
+using test::dump;
+using test::expect_identical;
+using test::Process;
+using test::run_process;
+using test::stored_snapshots;
 
-using gn::testing::TempDir;
+using gn::test::TempDir;
 
-std::string bytes_of(const std::string& path) { return gn::testing::read_bytes(path); }
+std::string bytes_of(const std::string& path) { return gn::test::read_bytes(path); }
 
 /// A small, fast bed: 24 grains in a 4.39 d wide box.
 std::vector<std::string> tapsim(const std::string& db, std::vector<std::string> extra) {
@@ -130,6 +130,39 @@ TEST(Tapsim, HelpAndVersionExitZero) {
   EXPECT_EQ(version.out.rfind("tapsim ", 0), 0u) << version.out;
 }
 
+// The tap tapsim runs: --nu (default 0.25) reaches run_params and the simulation. Snapshot 1's
+// steps less snapshot 0's and less its relaxation (relax_time / dt) are the steps of box
+// motion, counted by hand in tap_protocol_test (dt = 1e-4): 1/(2 nu) / dt rounded up, i.e.
+// 20000 for nu = 0.25, 10000 for nu = 0.5, 3184 for nu = pi/2. A tapsim that ignored --nu
+// (or stored one nu and tapped with another) fails here.
+TEST(Tapsim, NuReachesRunParamsAndSetsTheStepsOfBoxMotion) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string stored;
+    std::int64_t motion_steps;
+  };
+  const std::vector<Case> cases = {{{}, "0.25", 20000},
+                                   {{"--nu", "0.5"}, "0.5", 10000},
+                                   {{"--nu", "1.5707963267948966"}, "1.5707963267948966", 3184}};
+  TempDir dir;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.stored);
+    const std::string db = dir.file("nu" + c.stored + ".db");
+    std::vector<std::string> args = {"--gamma", "0.5", "--taps", "1"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    const auto r = run_process(tapsim(db, args), dir.file("nu" + c.stored));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    store::Database check(db, store::OpenMode::ReadOnly);
+    EXPECT_EQ(store::RunStore(check).params(1).at("nu"), c.stored);
+    const auto snaps = store::SnapshotStore(check).list(1);
+    ASSERT_EQ(snaps.size(), 2u);
+    const double dt = 1e-4;  // tapsim's default, the hand count's
+    EXPECT_EQ(store::RunStore(check).params(1).at("dt"), "0.0001");
+    EXPECT_EQ(snaps[1].steps - snaps[0].steps - std::llround(snaps[1].relax_time / dt),
+              c.motion_steps);
+  }
+}
+
 TEST(Tapsim, ResumeAfterAKillReproducesTheUninterruptedRunExactly) {
   TempDir dir;
   const std::vector<std::string> params = {"--gamma", "4", "--taps", "30", "--seed", "5"};
@@ -151,15 +184,15 @@ TEST(Tapsim, ResumeAfterAKillReproducesTheUninterruptedRunExactly) {
   EXPECT_LT(stored, 31);
   const auto resumed = run_process(tapsim(cut, params), dir.file("cut2"));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_NE(resumed.out.find("resuming after snapshot"), std::string::npos) << resumed.out;
+  EXPECT_EQ(resumed.out, "1\n");  // the run id alone
+  EXPECT_EQ(resumed.err, "");     // -q: no messages
   expect_identical(dump(whole), dump(cut));
 
   // The finished run is reported (the same run, 1) and not redone: not a byte changes.
   const std::string before = bytes_of(cut);
   const auto again = run_process(tapsim(cut, params), dir.file("cut3"));
   EXPECT_EQ(again.exit_code, 0);
-  EXPECT_EQ(again.out.rfind("run 1 with these parameters is already finished", 0), 0u)
-      << again.out;
+  EXPECT_EQ(again.out, "1\n");  // the run id alone: run 1, not redone
   EXPECT_EQ(bytes_of(cut), before);
   EXPECT_EQ(stored_snapshots(cut), 31);
 }
@@ -345,7 +378,7 @@ TEST(Tapsim, PolydisperseRunStoresItsRadiiAndTheParameterOnlyWhenSet) {
   const auto r = run_process(tapsim(db, {"--gamma", "2", "--taps", "1", "--polydispersity", "0.1"}),
                              dir.file("b"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("run 2:"), std::string::npos) << r.out;  // a different run from run 1
+  EXPECT_EQ(r.out, "2\n");  // a different run from run 1
   store::Database check(db, store::OpenMode::ReadOnly);
   store::Statement param(check, "SELECT run_id, value FROM run_params WHERE name = 'polydispersity'");
   ASSERT_TRUE(param.step());
@@ -374,9 +407,7 @@ TEST(Tapsim, InitRunStartsFromTheLastSnapshotOfAnotherRunAndStoresIt) {
   const auto r =
       run_process(tapsim(db, {"--gamma", "2", "--taps", "3", "--init-run", "1"}), dir.file("b"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("run 2: Gamma = 2, 3 taps, N = 24, from the last snapshot of run 1"),
-            std::string::npos)
-      << r.out;
+  EXPECT_EQ(r.out, "2\n");
   store::Database check(db, store::OpenMode::ReadOnly);
   store::Statement param(check,
                          "SELECT value FROM run_params WHERE run_id = 2 AND name = 'init-run'");
@@ -425,12 +456,12 @@ TEST(Tapsim, InitRunResumesBitExactlyAndIsPartOfTheRunsIdentity) {
   }
   const auto resumed = run_process(tapsim(cut, params), dir.file("c3"));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_NE(resumed.out.find("run 2: resuming after snapshot"), std::string::npos) << resumed.out;
+  EXPECT_EQ(resumed.out, "2\n");
   expect_identical(dump(whole), dump(cut));
   // The same Gamma and taps from a deposit is another run.
   const auto other = run_process(tapsim(cut, {"--gamma", "3", "--taps", "1"}), dir.file("c4"));
   EXPECT_EQ(other.exit_code, 0);
-  EXPECT_NE(other.out.find("run 3:"), std::string::npos) << other.out;
+  EXPECT_EQ(other.out, "3\n");
 }
 
 TEST(Tapsim, InitRunRefusesAnUnfinishedRunWithoutTouchingTheDatabase) {

@@ -1,7 +1,8 @@
 // PeriodicWorld: a contact through the periodic boundary acts as the same contact inside the box
 // (and as in the walled World), momentum is conserved without drag, the live contacts are
 // exactly the overlaps while the box shrinks and grows, set_side maps affinely, and the stress
-// tensor matches a recomputation from the contact records.
+// tensor matches a recomputation from the contact records and, on a square lattice, the
+// analytic value (compression positive).
 #include "gn/dem/periodic_world.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "gn/core/rng.hpp"
@@ -68,7 +70,7 @@ TEST(PeriodicContact, ThroughTheCornerGivesTheInteriorForceExactly) {
   open.width = 30.0;
   const World walled(open, two_grains(8.75, 8.75, 9.5, 9.375));
 
-  // The force by hand: n from j to i, t = (-n_y, n_x); v_n, v_t as in DESIGN §3. The periodic
+  // The force by hand: n from j to i, t = (-n_y, n_x); v_n, v_t as in docs/model.md. The periodic
   // world evaluates the initial state without advancing the spring (no time has passed), so
   // xi = 0 and F_t = -gamma_s v_t, capped at mu F_n.
   const ContactParams c;
@@ -303,29 +305,29 @@ TEST(PeriodicWorld, StressMatchesARecomputationFromTheContacts) {
 }
 
 TEST(PeriodicWorld, SquareLatticePressureIsTheAnalyticValue) {
-  // An n x n square lattice of unit disks at spacing s < d = 1 in a periodic box of side n s,
-  // at rest: every grain has four contacts of overlap delta = d - s, each carrying
+  // An n x n square lattice of disks of diameter d at spacing s < d in a periodic box of side
+  // n s, at rest: every grain has four contacts of overlap delta = d - s, each carrying
   // F_n = kn delta (no damping at rest, no tangential spring yet). Per grain, two contacts
   // (one along x, one along y), each with |l| = s: sigma_xx = sigma_yy = N s kn delta / (n s)^2,
   // so P = kn delta (d - delta) / s^2 (positive under compression) and sigma_xy = sigma_yx = 0
   // (every l is along x or y with the force along it). This is the pressure compress stores.
   const ContactParams cp;
-  for (const double s : {0.98, 0.9}) {
+  for (const auto& [d, s] : {std::pair{1.0, 0.98}, {1.0, 0.9}, {1.4, 1.39}}) {
     const int n = 5;
     Particles p;
     for (int k = 0; k < n * n; ++k)
-      p.add((k % n + 0.5) * s, (k / n + 0.5) * s, 0.5, kUnitDensity);
+      p.add((k % n + 0.5) * s, (k / n + 0.5) * s, 0.5 * d, kUnitDensity);
     PeriodicConfig config;
     config.contact = cp;
     const PeriodicWorld world(config, p, n * s);
     ASSERT_EQ(world.contacts().size(), 2u * n * n) << "s " << s;
-    const double delta = 1.0 - s;
-    const double expected = cp.kn * delta * (1.0 - delta) / (s * s);
+    const double delta = d - s;
+    const double expected = cp.kn * delta * (d - delta) / (s * s);
     const Stress st = world.stress();
-    // Rounding only: delta = 1 - |l| loses ~1e-16 / delta relative (5e-15 at delta = 0.02).
-    EXPECT_NEAR(st.pressure(), expected, 1e-12 * expected) << "s " << s;
-    EXPECT_NEAR(st.xx, expected, 1e-12 * expected);
-    EXPECT_NEAR(st.yy, expected, 1e-12 * expected);
+    // Rounding only: delta = d - |l| loses ~1e-16 / delta relative (1e-14 at delta = 0.01).
+    EXPECT_NEAR(st.pressure(), expected, 1e-12 * expected) << "d " << d << " s " << s;
+    EXPECT_NEAR(st.xx, expected, 1e-12 * expected) << "d " << d << " s " << s;
+    EXPECT_NEAR(st.yy, expected, 1e-12 * expected) << "d " << d << " s " << s;
     EXPECT_EQ(st.xy, 0.0);
     EXPECT_EQ(st.yx, 0.0);
   }

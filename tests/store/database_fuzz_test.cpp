@@ -18,7 +18,7 @@
 namespace gn::store {
 namespace {
 
-using gn::testing::TempDir;
+using gn::test::TempDir;
 
 /// Mutated files per run: each is written and opened, a few milliseconds under ASan.
 constexpr int kIterations = 400;
@@ -42,7 +42,7 @@ std::string seed_database(const TempDir& dir) {
     }
     MetricStore(db).ensure_analysis("fuzz", "test");
   }
-  return gn::testing::read_bytes(path);  // the connection closed: no -wal left
+  return gn::test::read_bytes(path);  // the connection closed: no -wal left
 }
 
 /// Everything a reader does: open, list runs and snapshots, read each, list pending work.
@@ -89,7 +89,7 @@ TEST(DatabaseFuzz, MutatedFilesAreReadOrRefusedNeverCrash) {
         break;
     }
     for (const char* side : {"-wal", "-shm"}) std::filesystem::remove(path + side);
-    gn::testing::write_bytes(path, bytes);
+    gn::test::write_bytes(path, bytes);
     try {
       (void)read_everything(path);
       ++read;

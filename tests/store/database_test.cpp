@@ -10,8 +10,8 @@
 namespace gn::store {
 namespace {
 
-using gn::testing::read_bytes;
-using gn::testing::TempDir;
+using gn::test::read_bytes;
+using gn::test::TempDir;
 
 std::int64_t pragma(Database& db, const char* name) {
   Statement st(db, std::string("PRAGMA ") + name);
@@ -22,7 +22,7 @@ std::int64_t pragma(Database& db, const char* name) {
 TEST(Database, NewFileGetsSchemaVersionApplicationIdAndWal) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
-  EXPECT_EQ(pragma(db, "user_version"), 4);  // 001_initial .. 004_states
+  EXPECT_EQ(pragma(db, "user_version"), 7);  // 001_initial .. 007_roles
   EXPECT_EQ(pragma(db, "application_id"), kApplicationId);
   EXPECT_EQ(pragma(db, "foreign_keys"), 1);
   Statement mode(db, "PRAGMA journal_mode");
@@ -34,6 +34,24 @@ TEST(Database, NewFileGetsSchemaVersionApplicationIdAndWal) {
     ASSERT_TRUE(st.step());
     EXPECT_EQ(st.column_int(0), 1) << table;
   }
+}
+
+TEST(Database, TheJournalIsChosenAtCreationAndKeptAfterwards) {
+  TempDir dir;
+  auto journal = [](Database& db) {
+    Statement mode(db, "PRAGMA journal_mode");
+    EXPECT_TRUE(mode.step());
+    return mode.column_text(0);
+  };
+  {
+    Database db(dir.file("shard.db"), OpenMode::ReadWrite, Journal::Rollback);
+    EXPECT_EQ(journal(db), "delete");
+  }
+  Database rollback(dir.file("shard.db"), OpenMode::ReadWrite);  // default Wal: not applied
+  EXPECT_EQ(journal(rollback), "delete");
+  { Database db(dir.file("local.db"), OpenMode::ReadWrite); }
+  Database wal(dir.file("local.db"), OpenMode::ReadWrite, Journal::Rollback);
+  EXPECT_EQ(journal(wal), "wal");
 }
 
 TEST(Database, ReopeningKeepsDataAndDoesNotReapplyTheSchema) {
@@ -54,7 +72,7 @@ TEST(Database, RefusesAFileThatIsNotADatabaseAndLeavesItUnchanged) {
   TempDir dir;
   const std::string path = dir.file("notes.txt");
   const std::string text = "x,y,r\n1,2,0.5\n";  // anything that is not an SQLite header
-  gn::testing::write_bytes(path, text + std::string(5000, 'z'));
+  gn::test::write_bytes(path, text + std::string(5000, 'z'));
   const std::string before = read_bytes(path);
   EXPECT_THROW(Database(path, OpenMode::ReadWrite), UsageError);
   EXPECT_EQ(read_bytes(path), before);
@@ -87,7 +105,7 @@ TEST(Database, RefusesANewerSchemaAndLeavesTheFileUnchanged) {
   const std::string path = dir.file("new.db");
   {
     Database db(path, OpenMode::ReadWrite);
-    db.exec("PRAGMA user_version = 7");
+    db.exec("PRAGMA user_version = 99");  // newer than any this build knows
     db.exec("PRAGMA wal_checkpoint(TRUNCATE)");
   }
   const std::string before = read_bytes(path);
@@ -95,7 +113,7 @@ TEST(Database, RefusesANewerSchemaAndLeavesTheFileUnchanged) {
     Database db(path, OpenMode::ReadWrite);
     FAIL() << "opened a newer schema";
   } catch (const UsageError& e) {
-    EXPECT_NE(std::string(e.what()).find("schema version 7"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("schema version 99"), std::string::npos) << e.what();
   }
   EXPECT_EQ(read_bytes(path), before);
 }

@@ -15,7 +15,7 @@
 namespace gn::store {
 namespace {
 
-using gn::testing::TempDir;
+using gn::test::TempDir;
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
@@ -147,6 +147,21 @@ TEST(RunStore, FindsARunByExactlyItsParameters) {
   EXPECT_FALSE(runs.find("tapsim", Params{{"gamma", "4"}}).has_value());
   EXPECT_FALSE(runs.find("compress", a).has_value());
   EXPECT_EQ(params_key(a), "gamma=4;n=512");
+}
+
+TEST(RunStore, FindsTheRunsOfAToolWithOneParameterValue) {
+  TempDir dir;
+  Database db(dir.file("r.db"), OpenMode::ReadWrite);
+  RunStore runs(db);
+  const auto first = runs.create("import", 0, "test", {{"content_sha256", "ab"}, {"files", "x"}});
+  runs.create("import", 0, "test", {{"content_sha256", "cd"}});
+  runs.create("tapsim", 1, "test", {{"content_sha256", "ab"}});
+  const auto second = runs.create("import", 0, "test", {{"content_sha256", "ab"}, {"files", "y"}});
+  const auto found = runs.find_by_param("import", "content_sha256", "ab");
+  ASSERT_EQ(found.size(), 2U);
+  EXPECT_EQ(found[0].run_id, first);
+  EXPECT_EQ(found[1].run_id, second);
+  EXPECT_TRUE(runs.find_by_param("import", "content_sha256", "ef").empty());
 }
 
 TEST(RunStore, ClaimRefusesARunOwnedByALiveProcessOnThisHost) {

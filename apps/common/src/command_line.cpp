@@ -5,9 +5,10 @@
 
 #include <filesystem>
 #include <fstream>
-#include <iostream>
+#include <sstream>
 #include <vector>
 
+#include "gn/app/output.hpp"
 #include "gn/core/error.hpp"
 #include "gn/core/version.hpp"
 
@@ -16,18 +17,20 @@ namespace gn::app {
 namespace po = boost::program_options;
 
 void store_argv(int argc, char** argv, const po::options_description& options,
-                po::variables_map& vm) {
-  // Positional words land in a hidden option so that they can be named in the message.
+                po::variables_map& vm, const char* positional) {
+  // Without a positional option, the words land in a hidden one so that they can be named in
+  // the message.
   constexpr const char* kStray = "gn-positional-word";
   po::options_description all;
-  all.add(options).add_options()(kStray, po::value<std::vector<std::string>>());
-  po::positional_options_description positional;
-  positional.add(kStray, -1);
+  all.add(options);
+  if (!positional) all.add_options()(kStray, po::value<std::vector<std::string>>());
+  po::positional_options_description words;
+  words.add(positional ? positional : kStray, -1);
   po::parsed_options parsed =
-      po::command_line_parser(argc, argv).options(all).positional(positional).run();
+      po::command_line_parser(argc, argv).options(all).positional(words).run();
   for (const po::option& o : parsed.options) {
     if (o.string_key == kStray && !o.value.empty())
-      usage_error("unexpected word {} (every value follows its option, e.g. --gamma 4)",
+      usage_error("unexpected word {} (every value follows its option, as in --name VALUE)",
                   gn::quoted(o.value.front()));
   }
   po::store(parsed, vm);  // while `all`, which `parsed` points to, lives
@@ -56,20 +59,23 @@ bool parse_command_line(int argc, char** argv, const ToolText& tool, SharedOptio
       "resume", strict_value("resume", shared.resume),
       "resume the unfinished run RUN_ID with its stored parameters")(
       "progress-every", strict_default("progress-every", shared.progress_every),
-      "seconds between progress lines on stderr")("quiet,q", po::bool_switch(&shared.quiet),
-                                                  "no progress lines");
+      "seconds between progress lines on stderr")(
+      "quiet,q", po::bool_switch(&shared.quiet),
+      "no progress or other messages on stderr (warnings and errors still); the data on stdout "
+      "is unchanged");
   for (const auto& option : extra.options()) general.add(option);
   po::options_description all;
   all.add(general).add(params);
 
   store_argv(argc, argv, all, vm);
   if (vm.count("help")) {
-    fmt::print("{}\n", tool.usage);
-    std::cout << all << '\n';
+    std::ostringstream help;
+    help << tool.usage << '\n' << all << '\n';
+    write_stdout(help.str());
     return false;
   }
   if (vm.count("version")) {
-    fmt::print("{} {}\n", tool.name, code_version());
+    write_stdout(fmt::format("{} {}\n", tool.name, code_version()));
     return false;
   }
   if (vm.count("config")) {

@@ -16,10 +16,6 @@ namespace {
 
 constexpr int kBusyTimeoutMs = 120000;
 
-}  // namespace
-
-namespace {
-
 /// A path as an SQLite URI ("file:" + the path with '%', '?' and '#' escaped).
 std::string uri_of(const std::string& path) {
   std::string out = "file:";
@@ -46,7 +42,7 @@ void remove_with_side_files(const std::string& path) {
 
 }  // namespace
 
-Database::Database(const std::string& path, OpenMode mode) : path_(path) {
+Database::Database(const std::string& path, OpenMode mode, Journal journal) : path_(path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) usage_error("database '{}' is a directory", path);
   if (!std::filesystem::exists(path, ec)) {
@@ -57,7 +53,7 @@ Database::Database(const std::string& path, OpenMode mode) : path_(path) {
     const std::string fresh = fmt::format("{}.new-{}", path, getpid());
     remove_with_side_files(fresh);  // left by a killed process that had this pid
     try {
-      Database made(NewFile{}, fresh);
+      Database made(NewFile{}, fresh, journal);
     } catch (...) {
       remove_with_side_files(fresh);
       throw;
@@ -85,7 +81,7 @@ Database::Database(const std::string& path, OpenMode mode) : path_(path) {
   }
   open(flags, name);
   try {
-    open_checked(mode);
+    open_checked(mode, journal);
   } catch (...) {
     sqlite3_close(db_);
     db_ = nullptr;
@@ -93,10 +89,10 @@ Database::Database(const std::string& path, OpenMode mode) : path_(path) {
   }
 }
 
-Database::Database(NewFile, const std::string& path) : path_(path) {
+Database::Database(NewFile, const std::string& path, Journal journal) : path_(path) {
   open(SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, path);
   try {
-    open_checked(OpenMode::ReadWrite);
+    open_checked(OpenMode::ReadWrite, journal);
   } catch (...) {
     sqlite3_close(db_);
     db_ = nullptr;
@@ -167,7 +163,7 @@ void Database::unstamped_schema(std::int64_t objects) {
       path_, objects, guess, path_, guess);
 }
 
-void Database::open_checked(OpenMode mode) {
+void Database::open_checked(OpenMode mode, Journal journal) {
   // Read-only probes first: nothing below may write to a file that turns out not to be ours.
   std::int64_t app_id = 0, version = 0, objects = 0;
   {
@@ -212,13 +208,20 @@ void Database::open_checked(OpenMode mode) {
     exec("PRAGMA foreign_keys = ON");
     return;
   }
-  exec("PRAGMA journal_mode = WAL");
+  // The journal is the file's: set on creation, kept afterwards (a rollback-journal shard on a
+  // cluster's shared folder stays one when a tool resumes it).
+  if (!ours)
+    exec(journal == Journal::Wal ? "PRAGMA journal_mode = WAL" : "PRAGMA journal_mode = DELETE");
   exec("PRAGMA synchronous = FULL");
-  exec("PRAGMA foreign_keys = ON");
-  if (ours && version == latest) return;
+  if (ours && version == latest) {
+    exec("PRAGMA foreign_keys = ON");
+    return;
+  }
 
   // Create or migrate under the write lock; re-read the version inside the transaction in
-  // case another process did it first.
+  // case another process did it first. Foreign keys stay off until the migration is committed
+  // (the pragma is a no-op inside a transaction): rebuilding a parent table (004) must not
+  // cascade to its children. A foreign-key check ends the migration instead.
   Transaction tx(*this);
   std::int64_t current = 0;
   {
@@ -229,9 +232,16 @@ void Database::open_checked(OpenMode mode) {
     current = st.column_int(0) == kApplicationId ? st.column_int(1) : 0;
   }
   for (auto v = current; v < latest; ++v) exec(detail::migrations()[static_cast<std::size_t>(v)]);
+  {
+    Statement fk(*this, "PRAGMA foreign_key_check");
+    if (fk.step())
+      runtime_error("database '{}': migration to schema {} broke a foreign key in table '{}'",
+                    path_, latest, fk.column_text(0));
+  }
   exec(fmt::format("PRAGMA application_id = {}", kApplicationId));
   exec(fmt::format("PRAGMA user_version = {}", latest));
   tx.commit();
+  exec("PRAGMA foreign_keys = ON");
 }
 
 void Database::require_intact() {
@@ -276,6 +286,13 @@ Statement& Statement::bind(int index, std::nullopt_t) {
 Statement& Statement::bind(int index, const std::optional<double>& value) {
   return value ? bind(index, *value) : bind(index, std::nullopt);
 }
+
+Statement& Statement::bind_column(int index, const Statement& from, int column) {
+  db_.check(sqlite3_bind_value(stmt_, index, sqlite3_column_value(from.stmt_, column)), "bind");
+  return *this;
+}
+
+int Statement::column_count() const { return sqlite3_column_count(stmt_); }
 
 bool Statement::step() {
   const int rc = sqlite3_step(stmt_);

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "gn/app/run_params.hpp"
 #include "gn/core/error.hpp"
@@ -22,6 +23,16 @@ struct Optional<std::optional<T>> : std::true_type {
 };
 }  // namespace detail
 
+namespace detail {
+/// Parses `word`, the value of --NAME, whole into `value`; UsageError "--NAME 'WORD' is ..."
+/// otherwise.
+template <typename T>
+void parse_word(const char* name, const std::string& word, T& value) {
+  const std::string why = parse_text(word, value);
+  if (!why.empty()) usage_error("--{} {} is {}", name, gn::quoted(word), why);
+}
+}  // namespace detail
+
 /// The one way an option's word becomes a value: read as text, then parsed whole by
 /// parse_text into `target` (a number, a string, or an optional of either), so that
 /// `--seed -1` or `--n 4294967360x` is refused instead of wrapped or cut short. Throws
@@ -30,15 +41,26 @@ template <typename T>
 boost::program_options::typed_value<std::string>* strict_value(const char* name, T& target) {
   return boost::program_options::value<std::string>()->notifier(
       [name, &target](const std::string& word) {
-        std::string why;
         if constexpr (detail::Optional<T>::value) {
           typename detail::Optional<T>::type value{};
-          why = parse_text(word, value);
-          if (why.empty()) target = value;
+          detail::parse_word(name, word, value);
+          target = value;
         } else {
-          why = parse_text(word, target);
+          detail::parse_word(name, word, target);
         }
-        if (!why.empty()) usage_error("--{} {} is {}", name, gn::quoted(word), why);
+      });
+}
+
+/// strict_value for an option of several words (`--run 3 5 8`, also given repeatedly): each
+/// word parsed whole into one element of `target`.
+template <typename T>
+boost::program_options::typed_value<std::vector<std::string>>* strict_list(const char* name,
+                                                                           std::vector<T>& target) {
+  return boost::program_options::value<std::vector<std::string>>()->multitoken()->notifier(
+      [name, &target](const std::vector<std::string>& words) {
+        target.assign(words.size(), T{});
+        for (std::size_t k = 0; k < words.size(); ++k)
+          detail::parse_word(name, words[k], target[k]);
       });
 }
 
@@ -48,11 +70,12 @@ boost::program_options::typed_value<std::string>* strict_default(const char* nam
   return strict_value(name, target)->default_value(param_text(target));
 }
 
-/// Parses argv against `options` into `vm`. Words that belong to no option are refused
-/// (UsageError naming the first), not dropped: `tapsim --gamma 4 8` must not quietly run
-/// Gamma = 4.
+/// Parses argv against `options` into `vm`. Words that belong to no option go to the option
+/// named `positional` (e.g. "files" for `netan import ... FILES...`), if given; otherwise they
+/// are refused (UsageError naming the first), not dropped: `tapsim --gamma 4 8` must not quietly
+/// run Gamma = 4.
 void store_argv(int argc, char** argv, const boost::program_options::options_description& options,
-                boost::program_options::variables_map& vm);
+                boost::program_options::variables_map& vm, const char* positional = nullptr);
 
 /// Parses the --config FILE (a regular file of name = value lines) against `options`;
 /// UsageError if it is missing, unreadable or a directory.

@@ -43,6 +43,10 @@ class RunStore {
                       const Params& params);
   /// The most recent run of `tool` with exactly these parameters, if any.
   [[nodiscard]] std::optional<RunRecord> find(const std::string& tool, const Params& params);
+  /// Every run of `tool` with the parameter `name` = `value`, oldest first.
+  [[nodiscard]] std::vector<RunRecord> find_by_param(const std::string& tool,
+                                                     const std::string& name,
+                                                     const std::string& value);
   [[nodiscard]] std::optional<RunRecord> get(std::int64_t run_id);
   [[nodiscard]] Params params(std::int64_t run_id);
   /// Takes over a 'running' run for this process (after a crash). Throws RuntimeError if
@@ -53,8 +57,17 @@ class RunStore {
   /// that a failed command leaves no empty 'running' run. Returns whether it was deleted.
   bool remove_if_empty(std::int64_t run_id);
   /// Records the transient of a tapsim run: its snapshots with seq <= discard are not part of its
-  /// state (the `transients` table, schemas/004_states.sql); replaces an earlier value.
+  /// state (sweep_runs.discard, schemas/007_roles.sql); replaces an earlier value.
   void set_transient(std::int64_t run_id, std::int64_t discard);
+  /// Records the sweep of a run and its role in it ('anneal' with its stage >= 1, 'measurement'
+  /// or 'reference' without one; sweep_runs, schemas/007_roles.sql), replacing an earlier sweep,
+  /// role and stage and keeping its transient. Throws UsageError for a role outside those three,
+  /// an empty sweep, or a stage given (or missing) against the role.
+  void set_label(std::int64_t run_id, const std::string& sweep, const std::string& role,
+                 std::optional<std::int64_t> stage);
+  /// Removes the sweep, role and stage of every run labelled `role` in `sweep` (their transients
+  /// stay). Throws UsageError as set_label does for the role and sweep.
+  void clear_labels(const std::string& sweep, const std::string& role);
 
  private:
   Database& db_;
