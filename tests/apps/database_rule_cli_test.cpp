@@ -125,6 +125,8 @@ INSTANTIATE_TEST_SUITE_P(
             "bed",
             "--role 'measured'"},
         // An unusable output path is the user's: exit 2, nothing written.
+        Refusal{tapsim("/nonexistent/dir/x.db", {"--taps", "1"}), "absent",
+                "cannot create database '/nonexistent/dir/x.db': no directory"},
         Refusal{
             {GN_NETAN, "render", "--db", "{DB}", "--snapshot", "1", "-o", "/nonexistent/dir/x.svg"},
             "bed",

@@ -47,6 +47,13 @@ Database::Database(const std::string& path, OpenMode mode, Journal journal) : pa
   if (std::filesystem::is_directory(path, ec)) usage_error("database '{}' is a directory", path);
   if (!std::filesystem::exists(path, ec)) {
     if (mode != OpenMode::ReadWrite) usage_error("database '{}' does not exist", path);
+    // A path that cannot be created is the user's (exit 2), named as given.
+    const std::filesystem::path target(path);
+    const std::string dir = target.has_parent_path() ? target.parent_path().string() : ".";
+    if (!std::filesystem::is_directory(dir, ec))
+      usage_error("cannot create database '{}': no directory '{}'", path, dir);
+    if (access(dir.c_str(), W_OK) != 0)
+      usage_error("cannot create database '{}': {}", path, std::strerror(errno));
     // Build the schema in a temporary file and link it into place: link() fails if another
     // process got there first, whose complete database is then used. Where hard links are not
     // supported the file is created in place (the transaction below still serialises that).
@@ -197,7 +204,9 @@ void Database::open_checked(OpenMode mode, Journal journal) {
         "use a newer granular-networks",
         path_, version, latest);
   if (!ours && mode != OpenMode::ReadWrite)
-    usage_error("database '{}' is empty (no results schema): tapsim or compress create one", path_);
+    usage_error(
+        "database '{}' is empty (no results schema): tapsim, compress and netan import create one",
+        path_);
   if (ours && version == 0 && objects > 0) unstamped_schema(objects);
   if (mode == OpenMode::ReadOnly) {
     if (version < latest)
