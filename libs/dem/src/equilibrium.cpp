@@ -7,15 +7,26 @@
 namespace gn::dem {
 namespace {
 
-/// Per grain: 1 if it is a free roller, its only contact being the floor. `count` is the
-/// number of contacts of each grain (walls included), `contacts` the live contacts.
-std::vector<char> free_rollers(const std::vector<ContactRecord>& contacts,
-                               const std::vector<int>& count) {
-  std::vector<char> on_floor(count.size(), 0);
-  for (const ContactRecord& c : contacts)
-    if (c.j == static_cast<std::int32_t>(Wall::Floor)) on_floor[static_cast<std::size_t>(c.i)] = 1;
-  for (std::size_t k = 0; k < count.size(); ++k) on_floor[k] = on_floor[k] && count[k] == 1;
-  return on_floor;
+/// One walk over the live contacts (World::for_each_contact: no forces, contact points or
+/// records are computed): per grain its number of contacts, walls included (`count`), and
+/// whether it is a free roller, its only contact being the floor (`roller`); and, if given,
+/// the contact set's signature, one key per contact in the order of World::contacts().
+void scan_contacts(const World& world, std::vector<int>& count, std::vector<char>& roller,
+                   std::vector<std::int64_t>* signature) {
+  const std::size_t n = world.particles().size();
+  count.assign(n, 0);
+  roller.assign(n, 0);  // first: touches the floor
+  if (signature != nullptr) signature->clear();
+  constexpr auto kFloor = static_cast<std::int32_t>(Wall::Floor);
+  world.for_each_contact([&](std::int32_t i, std::int32_t j) {
+    if (signature != nullptr) signature->push_back((static_cast<std::int64_t>(i) << 32) + (j + 8));
+    ++count[static_cast<std::size_t>(i)];
+    if (j >= 0)
+      ++count[static_cast<std::size_t>(j)];
+    else if (j == kFloor)
+      roller[static_cast<std::size_t>(i)] = 1;
+  });
+  for (std::size_t k = 0; k < n; ++k) roller[k] = roller[k] && count[k] == 1;
 }
 
 int count_of(const std::vector<char>& flags) {
@@ -25,7 +36,10 @@ int count_of(const std::vector<char>& flags) {
 }  // namespace
 
 int count_free_rollers(const World& world) {
-  return count_of(free_rollers(world.contacts(), world.contact_counts()));
+  std::vector<int> count;
+  std::vector<char> roller;
+  scan_contacts(world, count, roller, nullptr);
+  return count_of(roller);
 }
 
 void EquilibriumDetector::reset(std::uint64_t step) {
@@ -40,18 +54,13 @@ bool EquilibriumDetector::update(const World& world) {
   const std::uint64_t step = world.steps();
   if ((step - start_) % p_.check_every != 0) return false;
 
-  const std::vector<ContactRecord> contacts = world.contacts();
-  const std::vector<int> count = world.contact_counts();
-  const std::vector<char> roller = free_rollers(contacts, count);
-  std::vector<std::int64_t> signature;
-  signature.reserve(contacts.size());
-  for (const ContactRecord& c : contacts)
-    signature.push_back((static_cast<std::int64_t>(c.i) << 32) + (c.j + 8));
-  rattlers_ = count_of(roller);
-  const bool all_touch = std::find(count.begin(), count.end(), 0) == count.end();
+  // The scratch vectors keep their capacity from check to check: no allocation per check.
+  scan_contacts(world, count_, roller_, &next_signature_);
+  rattlers_ = count_of(roller_);
+  const bool all_touch = std::find(count_.begin(), count_.end(), 0) == count_.end();
 
-  if (!have_signature_ || signature != signature_) {
-    signature_ = std::move(signature);
+  if (!have_signature_ || next_signature_ != signature_) {
+    std::swap(signature_, next_signature_);
     have_signature_ = true;
     stable_since_ = step;
     return false;
@@ -61,7 +70,7 @@ bool EquilibriumDetector::update(const World& world) {
   const Particles& p = world.particles();
   const double v2 = p_.v_tol * p_.v_tol;
   for (std::size_t k = 0; k < p.size(); ++k) {
-    if (roller[k]) continue;  // free roller
+    if (roller_[k]) continue;  // free roller
     const double spin = p.r[k] * p.omega[k];
     if (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k] > v2 || spin * spin > v2) return false;
   }
