@@ -123,7 +123,6 @@ int anneal(const std::string& out) {
 struct Phase {
   std::uint64_t steps = 0, rebuilds = 0, checks = 0;
   double pair_sum = 0.0;  // tracked pairs, summed over the steps
-  double skin_sum = 0.0;  // the lists' skin, summed over the steps
   double step_s = 0.0, detector_s = 0.0;
 
   void add(const Phase& o) {
@@ -131,7 +130,6 @@ struct Phase {
     rebuilds += o.rebuilds;
     checks += o.checks;
     pair_sum += o.pair_sum;
-    skin_sum += o.skin_sum;
     step_s += o.step_s;
     detector_s += o.detector_s;
   }
@@ -161,19 +159,17 @@ void timed_step(dem::World& world, const dem::BoxState& box, Phase& ph) {
   ph.step_s += seconds_between(t0, t1);
   ph.rebuilds += world.rebuilds() - r0;
   ph.pair_sum += static_cast<double>(world.tracked_pairs());
-  ph.skin_sum += world.list_skin();
   ++ph.steps;
 }
 
 void print_phase(const char* name, const Phase& ph, double n, double total_s) {
   const double s = ph.step_s + ph.detector_s;
   std::printf(
-      "  %-7s %8llu %8.3f %6.1f%% %7.2f %7.2f %7.2f %5.3f %6llu %8.1f\n", name,
+      "  %-7s %8llu %8.3f %6.1f%% %7.2f %7.2f %7.2f %6llu %8.1f\n", name,
       static_cast<unsigned long long>(ph.steps), s, 100.0 * s / total_s,
       ph.steps ? 1e9 * ph.step_s / (static_cast<double>(ph.steps) * n) : 0.0,
       ph.steps ? ph.pair_sum / (static_cast<double>(ph.steps) * n) : 0.0,
       ph.steps ? 1000.0 * static_cast<double>(ph.rebuilds) / static_cast<double>(ph.steps) : 0.0,
-      ph.steps ? ph.skin_sum / static_cast<double>(ph.steps) : 0.0,
       static_cast<unsigned long long>(ph.checks),
       ph.checks ? 1e6 * ph.detector_s / static_cast<double>(ph.checks) : 0.0);
 }
@@ -239,8 +235,8 @@ int phases(const std::string& bed, double gamma, int taps) {
                 static_cast<unsigned long long>(all.steps),
                 static_cast<double>(world.steps() - start) * dt, capped ? " CAPPED" : "", total_s,
                 100.0 * all.detector_s / total_s);
-    std::printf("  %-7s %8s %8s %7s %7s %7s %7s %5s %6s %8s\n", "phase", "steps", "seconds",
-                "share", "ns/p-s", "pairs/g", "rb/1000", "skin", "checks", "us/check");
+    std::printf("  %-7s %8s %8s %7s %7s %7s %7s %6s %8s\n", "phase", "steps", "seconds", "share",
+                "ns/p-s", "pairs/g", "rb/1000", "checks", "us/check");
     print_phase("motion", motion, n, total_s);
     print_phase("flight", flight, n, total_s);
     print_phase("settle", settle, n, total_s);

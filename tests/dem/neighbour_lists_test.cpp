@@ -2,7 +2,6 @@
 // follow a bed that moves as a whole (World::lists_hold), and they must follow it.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -131,43 +130,39 @@ TEST(NeighbourLists, HoldEveryContactThroughAHardTap) {
   }
 }
 
-TEST(NeighbourLists, WidenWhileGrainsRainDownAndChangeNoTrajectory) {
-  // The Gamma = 30 tap above, twice from the settled bed: with the default skin (0.1: the lists
-  // widen while they last fewer than World::kShortList steps, up to 0.2, and narrow back once
-  // they last World::kLongList) and with a skin of 1000 d, so wide that the lists hold every
-  // pair of the 64 grains (the bed rises ~180 d). The pairs tracked beyond the touching ones
-  // must change no force: the two runs bit-identical through the motion and 3*10^5 steps of
-  // flight and landing (~3 s for the all-pairs run). Then, the bed at rest, the lists narrow.
-  World adaptive = settled_bed();
-  WorldConfig wide = adaptive.config();
+TEST(NeighbourLists, WhichPairsTheyHoldChangesNoTrajectory) {
+  // The Gamma = 30 tap above, twice from the settled bed: with the default skin (0.1: lists
+  // rebuilt every few tens of steps while the grains rain down) and with a skin of 1000 d, so
+  // wide that the lists hold every pair of the 64 grains throughout (the bed rises ~180 d). Only
+  // touching pairs exert forces, in (i, j) order, so the pairs tracked beyond them must change
+  // nothing: the two runs bit-identical through the motion and 3*10^5 steps of flight and
+  // landing (~3 s for the all-pairs run). This is what makes the skin a cost, not physics.
+  World lists = settled_bed();
+  WorldConfig wide = lists.config();
   wide.skin = 1000.0;
-  World all_pairs(wide, adaptive.particles(), adaptive.box(), true);
-  all_pairs.restore_springs(adaptive.contacts());
-  all_pairs.set_steps(adaptive.steps());
+  World all_pairs(wide, lists.particles(), lists.box(), true);
+  all_pairs.restore_springs(lists.contacts());
+  all_pairs.set_steps(lists.steps());
   TapParams tap;
   tap.gamma = 30.0;
   tap.nu = 0.25;
   const double a = tap.amplitude(wide.gravity), w = 2.0 * std::numbers::pi * tap.nu;
-  const double dt = wide.dt, skin = adaptive.config().skin;
-  double widest = 0.0;
-  const auto both_step = [&](const BoxState& box) {
-    adaptive.step(box);
-    all_pairs.step(box);
-    widest = std::max(widest, adaptive.list_skin());
-  };
+  const double dt = wide.dt;
+  const std::uint64_t rebuilds0 = lists.rebuilds();
   for (int k = 1; static_cast<double>(k) * dt < 0.5 / tap.nu; ++k) {
     const double t = static_cast<double>(k) * dt;
-    both_step(BoxState{a * std::sin(w * t), a * w * std::cos(w * t)});
+    const BoxState box{a * std::sin(w * t), a * w * std::cos(w * t)};
+    lists.step(box);
+    all_pairs.step(box);
   }
-  for (int s = 0; s < 300000; ++s) both_step(BoxState{});
-  test::expect_bit_identical(adaptive, all_pairs);
+  for (int s = 0; s < 300000; ++s) {
+    lists.step(BoxState{});
+    all_pairs.step(BoxState{});
+  }
+  test::expect_bit_identical(lists, all_pairs);
   // The constructor's build and the one restore_springs asks for: it held every pair after.
   EXPECT_EQ(all_pairs.rebuilds(), 2u);
-  EXPECT_EQ(widest, World::kWidestSkin * skin);  // the lists did widen
-  EquilibriumDetector detector(EquilibriumParams{});
-  relax(adaptive, detector);
-  for (std::uint64_t s = 0; s < 2 * World::kLongList; ++s) adaptive.step(BoxState{});
-  EXPECT_EQ(adaptive.list_skin(), skin);  // at rest, back to the skin of the config
+  EXPECT_GT(lists.rebuilds() - rebuilds0, 1000u);  // the other one did rebuild, many times
 }
 
 }  // namespace

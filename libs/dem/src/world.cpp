@@ -18,38 +18,15 @@ constexpr int kFloor = 0, kLeft = 1, kRight = 2;
 }  // namespace
 
 World::World(const WorldConfig& config, Particles particles, BoxState box, bool forces_valid)
-    : config_(config),
-      law_{config.contact},
-      p_(std::move(particles)),
-      box_(box),
-      list_skin_(config.skin) {
+    : config_(config), law_{config.contact}, p_(std::move(particles)), box_(box) {
   walls_.assign(3 * p_.size(), WallSpring{});
   rebuild_pairs();
   if (!forces_valid) compute_forces();
 }
 
-// The lists' skin. config_.skin is the skin of a bed at rest; while the lists last only a few
-// steps (grains falling past each other after a tap: the lists ended every ~46 steps in a
-// Gamma = 30 tap at skin 0.1), a wider skin makes them last longer at the price of more tracked
-// pairs, and the pair forces cost more than the rebuilds: measured on a Gamma = 30 tap (CPU time,
-// against the fixed skin), 2 x skin -6%, 4 x skin +6% (rebuilds 21.7 -> 10.9 -> 5.5 per 1000
-// steps, tracked pairs per grain 1.18 -> 1.30 -> 1.45). Once they last long it narrows back (step()
-// rebuilds a widened list that has lasted kLongList steps, so a bed at rest does not keep the wide
-// skin's extra pairs). Which pairs are tracked beyond the touching ones changes no force (see
-// lists_hold), so the skin changes the cost, never a trajectory.
-double World::next_list_skin() const {
-  if (rebuilds_ == 0 || stale_lists_) return list_skin_;
-  const std::uint64_t age = steps_ - built_at_;
-  if (age < kShortList) return std::min(2.0 * list_skin_, kWidestSkin * config_.skin);
-  if (age >= kLongList) return std::max(0.5 * list_skin_, config_.skin);
-  return list_skin_;
-}
-
 void World::rebuild_pairs() {
-  list_skin_ = next_list_skin();
-  built_at_ = steps_;
   // A pair that drops out is farther apart than R_i + R_j + skin/2, so not touching.
-  pairs_ = carry_springs(pairs_, cell_list_pairs(p_, list_skin_));
+  pairs_ = carry_springs(pairs_, cell_list_pairs(p_, config_.skin));
   x_ref_ = p_.x;
   y_ref_ = p_.y;
   box_ref_y_ = box_.y;
@@ -60,7 +37,7 @@ void World::rebuild_pairs() {
   constexpr double kFar = std::numeric_limits<double>::infinity();
   floor_gap_ = left_gap_ = right_gap_ = kFar;
   for (std::size_t k = 0; k < p_.size(); ++k) {
-    const double reach = p_.r[k] + list_skin_;
+    const double reach = p_.r[k] + config_.skin;
     const WallSpring* const s = &walls_[3 * k];
     const auto id = static_cast<std::uint32_t>(k);
     const double to_floor = p_.y[k] - box_.y, to_right = config_.width - p_.x[k];
@@ -96,7 +73,7 @@ void World::rebuild_pairs() {
 // wall. Which non-touching pairs the list holds does not change any force (only touching pairs
 // contribute, in (i, j) order), so this changes when the lists are rebuilt, never a trajectory.
 bool World::lists_hold(bool moved_far) {
-  const double h = 0.5 * list_skin_;
+  const double h = 0.5 * config_.skin;
   const auto walls_hold = [this, h] {
     const double box_moved = box_.y - box_ref_y_;
     return floor_gap_ + shift_y_ - h - box_moved >= 0.0 && left_gap_ + shift_x_ - h >= 0.0 &&
@@ -215,11 +192,9 @@ GN_DEM_AVX2_CLONES void World::step(const BoxState& box_next) {
       detail::kick_drift(n, config_.dt, p.x.data(), p.y.data(), p.theta.data(), p.vx.data(),
                          p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(), p.torque.data(),
                          p.inv_mass.data(), p.inv_inertia.data(), weight, x_ref_.data(),
-                         y_ref_.data(), 0.25 * list_skin_ * list_skin_, shift_x_, shift_y_);
+                         y_ref_.data(), 0.25 * config_.skin * config_.skin, shift_x_, shift_y_);
   box_ = box_next;
-  if (stale_lists_ || !lists_hold(moved_far) ||
-      (list_skin_ > config_.skin && steps_ - built_at_ >= kLongList))
-    rebuild_pairs();
+  if (stale_lists_ || !lists_hold(moved_far)) rebuild_pairs();
   wall_pass();
   pair_forces();
   detail::kick(n, config_.dt, p.vx.data(), p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(),

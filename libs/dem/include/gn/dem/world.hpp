@@ -98,15 +98,6 @@ class World {
   [[nodiscard]] double kinetic_energy() const;
   /// Number of neighbour-list rebuilds so far (diagnostics and benchmarks).
   [[nodiscard]] std::uint64_t rebuilds() const { return rebuilds_; }
-  /// Skin of the current neighbour and wall lists: config().skin, wider while the lists last
-  /// only a few steps (diagnostics and benchmarks; no trajectory depends on it).
-  [[nodiscard]] double list_skin() const { return list_skin_; }
-  /// How list_skin() moves (world.cpp): doubled at a rebuild of lists younger than kShortList
-  /// steps, up to kWidestSkin * config.skin; halved, down to config.skin, at one of lists that
-  /// lasted kLongList steps.
-  static constexpr std::uint64_t kShortList = 200, kLongList = 2000;
-  static constexpr double kWidestSkin = 2.0;
-
   /// Number of candidate pairs in the neighbour list now (diagnostics and benchmarks).
   [[nodiscard]] std::size_t tracked_pairs() const { return pairs_.size(); }
 
@@ -117,8 +108,6 @@ class World {
   };
 
   void rebuild_pairs();
-  /// The skin of the lists about to be built (see world.cpp).
-  [[nodiscard]] double next_list_skin() const;
   /// Whether the pair and wall lists still hold every contact that can form this step; may
   /// re-centre the reference positions on the bed's common displacement (see world.cpp).
   bool lists_hold(bool moved_far);
@@ -142,8 +131,6 @@ class World {
   std::vector<double> weight_;        ///< m g per grain
   bool weights_valid_ = false;
   bool stale_lists_ = false;  ///< state edited from outside: rebuild before the next forces
-  double list_skin_;          ///< skin of the current lists, config_.skin or wider
-  std::uint64_t built_at_ = 0;         ///< step of the last rebuild
   std::vector<double> x_ref_, y_ref_;  ///< positions at the last rebuild
   double box_ref_y_ = 0.0;             ///< box position at the last rebuild
   /// Displacement common to every grain since the last rebuild (the bed moving as a whole):
