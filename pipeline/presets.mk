@@ -10,10 +10,13 @@
 # NU is tapsim's --nu; empty (every preset) is tapsim's default, 0.25: the paper's nu read as
 # an angular frequency (docs/model.md). NU=1.5707963267948966 reads it literally.
 # TAPSIM_OPTS / COMPRESS_OPTS are extra options for every tapsim / compress run. The compressed
-# reference is frictionless (--mu 0): its jamming point is then phi_J = 0.840 (N = 512, seed 1),
-# between the paper's 0.82 (unjammed) and 0.85 (jammed); with mu = 0.5 it jams at 0.800, below
-# both. COMPRESS_MODE continuous takes the snapshots on the fly during the slow compression, so
-# the unjammed one has the transient forces whose P(f_n) the paper shows (relaxed, it has none).
+# reference has mu = 0.1 (docs/studies/compressed-force-network/): it jams at phi_J = 0.828
+# (N = 512, seeds 1-3), between the paper's 0.82 (unjammed) and 0.85 (jammed), and at 0.85 its
+# force network falls apart closer to f* = 1 and more sharply, and its P(f_n) has a clearer
+# maximum, than the frictionless one's (phi_J = 0.840, 0.85 only 0.01 above it); with mu = 0.5
+# it jams at 0.80, below both. COMPRESS_MODE continuous takes the snapshots on the fly during the
+# slow compression, so the unjammed one has the transient forces whose P(f_n) the paper shows
+# (relaxed, it has none).
 
 # quick: the README's first command (minutes on 2 cores).
 quick_GAMMAS        := 1 2 4 6 10 16
@@ -27,7 +30,7 @@ quick_COMPRESS_N    := 512
 quick_COMPRESS_SEEDS := 1 2 3
 quick_COMPRESS_PHIS := 0.82,0.85
 quick_COMPRESS_MODE := continuous
-quick_COMPRESS_OPTS := --mu 0
+quick_COMPRESS_OPTS := --mu 0.1
 quick_FIG2_GAMMA    := 4
 
 # paper: the paper's protocol, 500 taps discarded + 500 kept per Gamma, dense near the minimum.
@@ -42,7 +45,7 @@ paper_COMPRESS_N    := 512
 paper_COMPRESS_SEEDS := 1 2 3 4 5
 paper_COMPRESS_PHIS := 0.82,0.85
 paper_COMPRESS_MODE := continuous
-paper_COMPRESS_OPTS := --mu 0
+paper_COMPRESS_OPTS := --mu 0.1
 paper_FIG2_GAMMA    := 4
 
 # tiny: the CTest check of the whole chain (seconds): 48 grains in a 6.39 d wide box.
@@ -57,5 +60,5 @@ tiny_COMPRESS_N     := 64
 tiny_COMPRESS_SEEDS  := 1 2
 tiny_COMPRESS_PHIS  := 0.82,0.85
 tiny_COMPRESS_MODE  := continuous
-tiny_COMPRESS_OPTS  := --mu 0
+tiny_COMPRESS_OPTS  := --mu 0.1
 tiny_FIG2_GAMMA     := 2
