@@ -9,7 +9,7 @@
 //                                    per tap (bench/project-paper reads them)
 //
 // Every tap is what tapsim does per snapshot with the pipeline's parameters: the paper's contact
-// law and dt, nu = 0.25 (given explicitly: the presets pass --nu 0.25), the default detector
+// law and dt, nu = dem::kPaperNu (tapsim's default, which the presets use), the default detector
 // (EquilibriumParams, as tapsim's defaults), box width 13.39.
 //
 // Phases of a tap (`phases`): `motion` the steps with the box moving (and the step that brings
@@ -44,8 +44,6 @@ namespace {
 namespace dem = gn::dem;
 using Clock = std::chrono::steady_clock;
 
-constexpr double kNu = 0.25;  // the presets' --nu (2 pi nu = pi/2: a half-sine of 2 sqrt(d/g))
-
 double seconds_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
@@ -53,7 +51,7 @@ double seconds_between(Clock::time_point a, Clock::time_point b) {
 dem::TapParams tap_params(double gamma) {
   dem::TapParams tap;
   tap.gamma = gamma;
-  tap.nu = kNu;
+  // tap.nu stays dem::kPaperNu, tapsim's default and the presets' (they pass no --nu).
   return tap;
 }
 
