@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -220,11 +219,17 @@ TEST(DatabaseRule, TheAdviceForAnUnstampedSchemaWorks) {
   // Follow the advice (set the version it names, with sqlite3 as a user would): then the
   // database takes a new run, which a wrong version (a migration run twice) would not.
   const auto r = run_process({GN_NETAN, "summary", "--db", db}, dir.file("a"));
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(r.err, m, std::regex("PRAGMA user_version = ([0-9]+)"))) << r.err;
+  // The version the message advises (no std::regex: GCC 12 warns inside it at -O1 -fsanitize).
+  const std::string advice = "PRAGMA user_version = ";
+  const auto at = r.err.find(advice);
+  ASSERT_NE(at, std::string::npos) << r.err;
+  const std::string version =
+      r.err.substr(at + advice.size(), r.err.find_first_not_of("0123456789", at + advice.size()) -
+                                           (at + advice.size()));
+  ASSERT_FALSE(version.empty()) << r.err;
   sqlite3* raw = nullptr;
   ASSERT_EQ(sqlite3_open(db.c_str(), &raw), SQLITE_OK);
-  EXPECT_EQ(sqlite3_exec(raw, fmt::format("PRAGMA user_version = {}", m[1].str()).c_str(), nullptr,
+  EXPECT_EQ(sqlite3_exec(raw, fmt::format("PRAGMA user_version = {}", version).c_str(), nullptr,
                          nullptr, nullptr),
             SQLITE_OK);
   sqlite3_close(raw);
