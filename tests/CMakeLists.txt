@@ -4,9 +4,10 @@ include(GoogleTest)
 # Helpers shared by the suites (temporary directories, file bytes).
 set(GN_TEST_SUPPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
-# gn_add_test(NAME SOURCES ... LIBS ...): one GoogleTest executable, its cases discovered by CTest.
+# gn_add_test(NAME [ONE_PROCESS] SOURCES ... LIBS ...): one GoogleTest executable, its cases
+# discovered by CTest (each its own test), or with ONE_PROCESS one CTest test for them all.
 function(gn_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "ONE_PROCESS" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${GN_TEST_SUPPORT_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main
@@ -15,8 +16,15 @@ function(gn_add_test name)
     GN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     GN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GN_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  # Cases are named <test binary>.<Suite>.<Case>, so `ctest -R dem_test` selects one suite.
-  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(ARG_ONE_PROCESS)
+    # One CTest test running every case in one process: for a binary of many cheap cases that
+    # share an expensive SetUpTestSuite, which a process per case would repeat (hundreds of times).
+    add_test(NAME ${name} COMMAND ${name} --gtest_brief=1)
+    set_tests_properties(${name} PROPERTIES TIMEOUT 1200)
+  else()
+    # Cases are named <test binary>.<Suite>.<Case>, so `ctest -R dem_test` selects one suite.
+    gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 foreach(dir core dem store network apps pipeline)

@@ -116,21 +116,8 @@ const std::map<std::string, std::vector<Part>, std::less<>> kFormats = {
 }  // namespace
 
 int export_command(int argc, char** argv) {
-  std::string db_path = "results.db";
-  std::int64_t snapshot_id = 0;
-  std::string format;
-  std::string prefix;
-  std::string table;
-  bool quiet = false;
-  po::options_description opts("netan export options");
-  opts.add_options()("help,h", "show this help and exit")(
-      "db", po::value(&db_path)->default_value(db_path), "results database")(
-      "snapshot", po::value(&snapshot_id)->required(), "snapshot id")(
-      "format", po::value(&format)->required(), "csv, extxyz or lammps")(
-      "output,o", po::value(&prefix),
-      "output file prefix (default: snapshot_ID); '-': standard output")(
-      "table", po::value(&table), "disks or contacts: write only that file of the format")(
-      "quiet,q", po::bool_switch(&quiet), "no 'wrote FILE' messages on stderr");
+  ExportOptions o;
+  const po::options_description opts = o.options();
   po::variables_map vm;
   if (!parse_options(
           argc, argv, opts,
@@ -149,37 +136,27 @@ int export_command(int argc, char** argv) {
           "  no partial file.\n\n",
           vm))
     return 0;
-  const auto found = kFormats.find(format);
-  if (found == kFormats.end()) usage_error("--format '{}': expected csv, extxyz or lammps", format);
-  std::vector<Part> parts = found->second;
-  if (vm.count("table")) {
-    if (table != "disks" && table != "contacts")
-      usage_error("--table '{}': expected disks or contacts", table);
-    std::erase_if(parts, [&](const Part& p) { return p.table != table; });
-    if (parts.empty()) usage_error("--table {}: --format {} has no {} file", table, format, table);
-  }
-  const bool to_stdout = app::is_std_stream(prefix);
-  if (to_stdout && parts.size() > 1)
-    usage_error(
-        "-o -: --format {} is two files (disks and contacts); standard output holds one, "
-        "so choose it with --table disks or --table contacts",
-        format);
-  if (prefix.empty()) prefix = fmt::format("snapshot_{}", snapshot_id);
+  o.validate();
+  std::vector<Part> parts = kFormats.at(o.format);
+  if (!o.table.empty()) std::erase_if(parts, [&](const Part& p) { return p.table != o.table; });
+  const bool to_stdout = app::is_std_stream(o.prefix);
+  const std::string prefix = o.prefix.empty() ? fmt::format("snapshot_{}", o.snapshot) : o.prefix;
 
-  store::Database db(db_path, store::OpenMode::ReadOnly);
-  const store::Snapshot s = store::SnapshotStore(db).read(snapshot_id);
-  // Every file is complete on the disk before any replaces its old version: a failure leaves
-  // none of them changed.
+  // The outputs first: an unusable path is refused before the database is read. Every file is
+  // complete on the disk before any replaces its old version: a failure leaves none changed.
   std::vector<app::Output> outputs;
   outputs.reserve(parts.size());
-  for (const Part& part : parts) {
+  for (const Part& part : parts)
     outputs.emplace_back(to_stdout ? prefix : fmt::format("{}{}", prefix, part.suffix));
-    part.write(s, outputs.back());
-    outputs.back().close();
+  store::Database db(o.db, store::OpenMode::ReadOnly);
+  const store::Snapshot s = store::SnapshotStore(db).read(o.snapshot);
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    parts[k].write(s, outputs[k]);
+    outputs[k].close();
   }
   for (app::Output& out : outputs) {
     out.commit();
-    if (!quiet && !out.is_stdout()) fmt::print(stderr, "wrote {}\n", out.name());
+    if (!o.quiet && !out.is_stdout()) fmt::print(stderr, "wrote {}\n", out.name());
   }
   return 0;
 }

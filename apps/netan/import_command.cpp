@@ -10,15 +10,14 @@
 
 #include <algorithm>
 #include <boost/program_options.hpp>
-#include <cmath>
 #include <fstream>
-#include <iostream>
 #include <iterator>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "command_options.hpp"
 #include "commands.hpp"
+#include "gn/app/run_choice.hpp"
 #include "gn/core/error.hpp"
 #include "gn/core/sha256.hpp"
 #include "gn/core/version.hpp"
@@ -35,50 +34,6 @@ namespace {
 
 constexpr const char* kTool = "import";
 
-/// The command line of netan import.
-struct ImportConfig {
-  std::string db = "results.db";
-  std::string format;  ///< lammps, extxyz or csv
-  std::vector<std::string> files;
-  std::optional<double> radius;  ///< --radius
-  std::string pair_columns;      ///< --pair-columns, comma-separated
-  std::string box;               ///< --box X0:X1:Y0:Y1
-  bool periodic = false;         ///< --periodic
-  bool quiet = false;
-
-  network::ImportOptions options;  ///< set by validate()
-
-  /// Checks every value and fills `options`; throws gn::UsageError naming the option.
-  void validate() {
-    if (format != "lammps" && format != "extxyz" && format != "csv")
-      usage_error("--format '{}': expected lammps, extxyz or csv", format);
-    if (files.empty()) usage_error("no input files given");
-    if (radius && !(*radius > 0.0 && std::isfinite(*radius)))
-      usage_error("--radius {}: must be a finite number > 0", *radius);
-    options.radius = radius;
-    std::stringstream cols(pair_columns);
-    for (std::string w; std::getline(cols, w, ',');) options.pair_columns.push_back(w);
-    if (!pair_columns.empty() && format != "lammps")
-      usage_error("--pair-columns is for --format lammps (dump local columns)");
-    if (periodic && box.empty()) usage_error("--periodic needs --box X0:X1:Y0:Y1");
-    if (!box.empty()) {
-      if (format == "lammps") usage_error("--box: LAMMPS dumps state their box");
-      std::vector<double> v;
-      std::stringstream ss(box);
-      for (std::string part; std::getline(ss, part, ':');) {
-        char* end = nullptr;
-        const double x = std::strtod(part.c_str(), &end);
-        if (part.empty() || *end != '\0' || !std::isfinite(x))
-          usage_error("--box '{}': '{}' is not a finite number", box, part);
-        v.push_back(x);
-      }
-      if (v.size() != 4 || !(v[0] < v[1] && v[2] < v[3]))
-        usage_error("--box '{}': expected X0:X1:Y0:Y1 with X0 < X1 and Y0 < Y1", box);
-      options.box = network::ImportBox{v[0], v[1], v[2], v[3], periodic};
-    }
-  }
-};
-
 std::vector<network::TextFile> read_files(const std::vector<std::string>& paths) {
   std::vector<network::TextFile> out;
   for (const std::string& path : paths) {
@@ -92,7 +47,8 @@ std::vector<network::TextFile> read_files(const std::vector<std::string>& paths)
 }
 
 /// The run parameters: what identifies the packings (format, contents, options) and the names.
-store::Params import_params(const ImportConfig& c, const std::vector<network::TextFile>& files) {
+store::Params import_params(const ImportCommandOptions& c,
+                            const std::vector<network::TextFile>& files) {
   std::vector<std::string> hashes;
   for (const network::TextFile& f : files) hashes.push_back(sha256_hex(f.text));
   store::Params p;
@@ -127,49 +83,29 @@ std::optional<store::RunRecord> find_import(store::RunStore& runs, const store::
 }  // namespace
 
 int import_command(int argc, char** argv) {
-  ImportConfig c;
-  po::options_description opts("netan import options");
-  opts.add_options()("help,h", "show this help and exit")(
-      "db", po::value(&c.db)->default_value(c.db), "results database (created if missing)")(
-      "format", po::value(&c.format)->required(), "lammps, extxyz or csv")(
-      "radius", po::value<double>(), "radius of every grain, for files without radii")(
-      "pair-columns", po::value(&c.pair_columns),
-      "lammps: meaning of each dump local column: id1,id2,fx,fy,fn,ft,cx,cy or - (skip); fx/fy "
-      "columns are summed (e.g. id1,id2,fx,fy,-,fx,fy,- for patom1 patom2 and pair/local "
-      "fx fy fz p1 p2 p3 of a gran pair style)")(
-      "box", po::value(&c.box),
-      "csv, extxyz without Lattice: the box X0:X1:Y0:Y1 (walls at "
-      "X0, X1, floor at Y0; default: the grains' bounding box)")(
-      "periodic", "with --box: the box is periodic in x and y")("quiet,q", "no summary line")(
-      "files", po::value(&c.files)->multitoken(), "input files");
-  po::positional_options_description positional;
-  positional.add("files", -1);
+  ImportCommandOptions c;
+  const po::options_description opts = c.options();
   po::variables_map vm;
-  po::store(po::command_line_parser(argc, argv).options(opts).positional(positional).run(), vm);
-  if (vm.count("help")) {
-    fmt::print(
-        "Usage: netan import --db FILE --format lammps|extxyz|csv [options] FILES...\n"
-        "Stores each packing (each timestep of a multi-frame file) as a snapshot of an import run\n"
-        "(see docs/import.md); netan analyze then analyses it like tapsim's.\n"
-        "  lammps: dump custom files of the grains (id x y radius ...) and dump local files of\n"
-        "          the pair forces, frames matched by timestep\n"
-        "  extxyz: extended XYZ files and one contacts CSV (i,j,fn[,ft,cx,cy]) per frame\n"
-        "  csv:    pairs of files DISKS.csv CONTACTS.csv, as netan file reads them\n\n");
-    std::cout << opts << '\n';
+  if (!parse_options(
+          argc, argv, opts,
+          "Usage: netan import --db FILE --format lammps|extxyz|csv [options] FILES...\n"
+          "Stores each packing (each timestep of a multi-frame file) as a snapshot of an\n"
+          "import run (see docs/import.md); netan analyze then analyses it like tapsim's.\n"
+          "  lammps: dump custom files of the grains (id x y radius ...) and dump local files of\n"
+          "          the pair forces, frames matched by timestep\n"
+          "  extxyz: extended XYZ files and one contacts CSV (i,j,fn[,ft,cx,cy]) per frame\n"
+          "  csv:    pairs of files DISKS.csv CONTACTS.csv, as netan file reads them\n\n",
+          vm, "files"))
     return 0;
-  }
-  po::notify(vm);
-  if (vm.count("radius")) c.radius = vm["radius"].as<double>();
-  c.periodic = vm.count("periodic") > 0;
-  c.quiet = vm.count("quiet") > 0;
   c.validate();
+  const network::ImportOptions reading = c.reading();
 
   // Everything is read and checked before the database is opened: bad input changes nothing.
   const std::vector<network::TextFile> files = read_files(c.files);
   const std::vector<network::ImportedFrame> frames =
-      c.format == "lammps"   ? network::read_lammps_dumps(files, c.options)
-      : c.format == "extxyz" ? network::read_extxyz(files, c.options)
-                             : network::read_csv_pairs(files, c.options);
+      c.format == "lammps"   ? network::read_lammps_dumps(files, reading)
+      : c.format == "extxyz" ? network::read_extxyz(files, reading)
+                             : network::read_csv_pairs(files, reading);
   const store::Params params = import_params(c, files);
   std::vector<store::Snapshot> snapshots;
   for (std::size_t k = 0; k < frames.size(); ++k)
@@ -181,25 +117,30 @@ int import_command(int argc, char** argv) {
   store::SnapshotStore store(db);
   std::int64_t run_id = 0;
   std::size_t start = 0;
+  bool created = false;
   if (const auto found = find_import(runs, params)) {
     run_id = found->run_id;
     if (found->status == "finished") {
       fmt::print(stderr, "nothing to do: these files are already run {} in '{}'\n", run_id, c.db);
       return 0;
     }
-    runs.claim(run_id);
+    db.require_intact();  // before the claim, the first write
     if (const auto last = store.last(run_id)) start = static_cast<std::size_t>(last->meta.seq);
+    runs.claim(run_id);
   } else {
     run_id = runs.create(kTool, 0, std::string(code_version()), params);
+    created = true;
   }
-  for (std::size_t k = start; k < snapshots.size(); ++k) {
-    snapshots[k].meta.run_id = run_id;
-    if (k + 1 == snapshots.size()) {
-      store.write_final(snapshots[k]);
-    } else {
-      store.write(snapshots[k]);
+  app::remove_empty_run_on_failure(runs, run_id, created, [&] {
+    for (std::size_t k = start; k < snapshots.size(); ++k) {
+      snapshots[k].meta.run_id = run_id;
+      if (k + 1 == snapshots.size()) {
+        store.write_final(snapshots[k]);
+      } else {
+        store.write(snapshots[k]);
+      }
     }
-  }
+  });
   if (!c.quiet) {
     std::size_t dropped = 0, clipped = 0, merged = 0;
     for (const network::ImportedFrame& f : frames) {

@@ -19,13 +19,15 @@ namespace po = boost::program_options;
 namespace gn::netan {
 namespace {
 
-/// The runs of `ids` (empty and `all_if_none`: every tapsim run), each checked to exist and, when
-/// it gets a transient, to be a tapsim run; then `before` once and `record` of each (with its
-/// position in `ids`), in one transaction.
+/// The runs of `o.runs` (empty and `all_if_none`: every tapsim run), each checked to exist and,
+/// when it gets a transient (o.discard), to be a tapsim run; then `before` once and `record` of
+/// each (with its position in the list), in one transaction. The database must exist.
 template <class Before, class Record>
-void record_runs(const std::string& db_path, std::vector<std::int64_t> ids, bool all_if_none,
-                 bool transient, Before before, Record record) {
-  store::Database db(db_path, store::OpenMode::ReadWrite);
+void record_runs(const RunRecordOptions& o, bool all_if_none, Before before, Record record) {
+  const std::string& db_path = o.db;
+  std::vector<std::int64_t> ids = o.runs;
+  const bool transient = o.discard.has_value();
+  store::Database db(db_path, store::OpenMode::Update);
   store::RunStore runs(db);
   store::Transaction tx(db);
   before(runs);
@@ -36,7 +38,7 @@ void record_runs(const std::string& db_path, std::vector<std::int64_t> ids, bool
   for (std::size_t i = 0; i < ids.size(); ++i) {
     const std::int64_t id = ids[i];
     const auto run = runs.get(id);
-    if (!run) usage_error("database '{}' has no run {}", db_path, id);
+    if (!run) usage_error("--run {}: database '{}' has no run {}", id, db_path, id);
     if (transient && run->tool != "tapsim")
       usage_error("run {} is a {} run: only tapsim runs have a transient", id, run->tool);
     record(runs, id, static_cast<std::int64_t>(i));
@@ -47,23 +49,8 @@ void record_runs(const std::string& db_path, std::vector<std::int64_t> ids, bool
 }  // namespace
 
 int label_command(int argc, char** argv) {
-  std::string db_path = "results.db";
-  std::string sweep;
-  std::string role;
-  std::int64_t stage = 0;
-  std::int64_t discard = -1;
-  std::vector<std::int64_t> ids;
-  po::options_description opts("netan label options");
-  opts.add_options()("help,h", "show this help and exit")(
-      "db", po::value(&db_path)->default_value(db_path), "results database")(
-      "sweep", po::value(&sweep)->required(), "the sweep the runs belong to (e.g. the preset)")(
-      "role", po::value(&role)->required(), "anneal, measurement or reference")(
-      "stage", po::value(&stage),
-      "anneal: the first run's stage (1: the first of the chain); the next runs follow it")(
-      "discard", po::value(&discard),
-      "tapsim runs only: their first K taps are the transient (unset: kept, else 500)")(
-      "replace", "the runs of this sweep and role that are not listed lose their label")(
-      "run", po::value(&ids)->multitoken(), "run ids (anneal: in the order of the chain)");
+  LabelOptions o;
+  const po::options_description opts = o.options();
   po::variables_map vm;
   if (!parse_options(argc, argv, opts,
                      "Usage: netan label --db FILE --sweep NAME --role ROLE [--stage K]\n"
@@ -76,34 +63,23 @@ int label_command(int argc, char** argv) {
                      "the listed runs the only ones of that sweep and role (none: clears it).\n\n",
                      vm))
     return 0;
-  const bool has_discard = vm.count("discard") > 0;
-  if (has_discard && discard < 0) usage_error("--discard {}: must be >= 0", discard);
-  const bool replace = vm.count("replace") > 0;
-  if (ids.empty() && !replace) usage_error("--run: give the runs to label");
-  const bool staged = vm.count("stage") > 0;
+  o.validate();
   record_runs(
-      db_path, ids, false, has_discard,
+      o.record, false,
       [&](store::RunStore& runs) {
-        if (replace) runs.clear_labels(sweep, role);
+        if (o.replace) runs.clear_labels(o.sweep, o.role);
       },
       [&](store::RunStore& runs, std::int64_t id, std::int64_t i) {
-        runs.set_label(id, sweep, role,
-                       staged ? std::optional<std::int64_t>(stage + i) : std::nullopt);
-        if (has_discard) runs.set_transient(id, discard);
+        runs.set_label(id, o.sweep, o.role,
+                       o.stage ? std::optional<std::int64_t>(*o.stage + i) : std::nullopt);
+        if (o.record.discard) runs.set_transient(id, *o.record.discard);
       });
   return 0;
 }
 
 int transient_command(int argc, char** argv) {
-  std::string db_path = "results.db";
-  std::int64_t discard = -1;
-  std::vector<std::int64_t> ids;  // empty: every tapsim run of the database
-  po::options_description opts("netan transient options");
-  opts.add_options()("help,h", "show this help and exit")(
-      "db", po::value(&db_path)->default_value(db_path), "results database")(
-      "discard", po::value(&discard)->required(),
-      "the first K taps of each run are its transient (the paper: 500)")(
-      "run", po::value(&ids)->multitoken(), "tapsim run ids (default: every tapsim run)");
+  TransientOptions o;
+  const po::options_description opts = o.options();
   po::variables_map vm;
   if (!parse_options(argc, argv, opts,
                      "Usage: netan transient --db FILE --discard K [--run ID...]\n"
@@ -113,11 +89,11 @@ int transient_command(int argc, char** argv) {
                      "--discard records it with the run's sweep and role.)\n\n",
                      vm))
     return 0;
-  if (discard < 0) usage_error("--discard {}: must be >= 0", discard);
+  o.validate();
   record_runs(
-      db_path, ids, true, true, [](store::RunStore&) {},
+      o.record, true, [](store::RunStore&) {},
       [&](store::RunStore& runs, std::int64_t id, std::int64_t) {
-        runs.set_transient(id, discard);
+        runs.set_transient(id, *o.record.discard);
       });
   return 0;
 }

@@ -10,10 +10,10 @@
 
 #include <boost/program_options.hpp>
 #include <filesystem>
-#include <iostream>
 #include <string>
 #include <vector>
 
+#include "command_options.hpp"
 #include "commands.hpp"
 #include "gn/core/error.hpp"
 #include "gn/store/database.hpp"
@@ -24,35 +24,23 @@ namespace po = boost::program_options;
 namespace gn::netan {
 
 int merge_command(int argc, char** argv) {
-  std::string into, journal = "wal";
-  std::vector<std::string> shards;
-  bool quiet = false;
-  po::options_description opts("netan merge options");
-  opts.add_options()("help,h", "show this help and exit")(
-      "into", po::value(&into)->required(), "target results database (created if missing)")(
-      "journal", po::value(&journal)->default_value(journal),
-      "journal of a new target: wal (a local disk) or rollback (a shared cluster folder, one "
-      "writer); an existing target keeps its own")("shard", po::value(&shards),
-                                                   "a shard database (also positional)")(
-      "quiet,q", po::bool_switch(&quiet), "no progress lines");
-  po::positional_options_description positional;
-  positional.add("shard", -1);
+  MergeOptions o;
+  const po::options_description opts = o.options();
   po::variables_map vm;
-  po::store(po::command_line_parser(argc, argv).options(opts).positional(positional).run(), vm);
-  if (vm.count("help")) {
-    fmt::print(
-        "Usage: netan merge --into TARGET.db [--journal wal|rollback] SHARD.db...\n"
-        "Merges shard databases into TARGET in one transaction. Runs are identified by uuid,\n"
-        "snapshots by (run, seq), analyses by their parameters; ids are remapped to the target's;\n"
-        "what the target has already is not copied again (merging twice adds nothing). A shard\n"
-        "that is not ours, of another schema version or corrupt is refused (exit 2) before the\n"
-        "target is opened. No shard: creates (or migrates) an empty TARGET.\n\n");
-    std::cout << opts << '\n';
+  if (!parse_options(
+          argc, argv, opts,
+          "Usage: netan merge --into TARGET.db [--journal wal|rollback] SHARD.db...\n"
+          "Merges shard databases into TARGET in one transaction. Runs are identified by uuid,\n"
+          "snapshots by (run, seq), analyses by their parameters; ids are remapped to the\n"
+          "target's; what the target has already is not copied again (merging twice adds\n"
+          "nothing). A shard that is not ours, of another schema version or corrupt is refused\n"
+          "(exit 2) before the target is opened. No shard: creates (or migrates) an empty\n"
+          "TARGET.\n\n",
+          vm, "shard"))
     return 0;
-  }
-  po::notify(vm);
-  if (journal != "wal" && journal != "rollback")
-    usage_error("--journal '{}': want wal or rollback", journal);
+  o.validate();
+  const std::string& into = o.into;
+  const std::vector<std::string>& shards = o.shards;
 
   // Every shard is checked before the target is opened: a refusal leaves it byte-for-byte as is.
   namespace fs = std::filesystem;
@@ -63,12 +51,12 @@ int merge_command(int argc, char** argv) {
     store::check_shard(shard);
   }
   store::Database target(into, store::OpenMode::ReadWrite,
-                         journal == "wal" ? store::Journal::Wal : store::Journal::Rollback);
+                         o.journal == "wal" ? store::Journal::Wal : store::Journal::Rollback);
   const auto counts = store::merge_shards(
       target, shards, [&](std::size_t k, std::size_t n, const std::string& path) {
-        if (!quiet) fmt::print(stderr, "merge: shard {}/{} {}\n", k, n, path);
+        if (!o.quiet) fmt::print(stderr, "merge: shard {}/{} {}\n", k, n, path);
       });
-  if (!quiet)
+  if (!o.quiet)
     fmt::print(stderr,
                "merge: {} shard(s) into '{}': {} new run(s), {} new snapshot(s), {} run(s) "
                "finished, {} new analysis(es), {} new analysed snapshot(s)\n",

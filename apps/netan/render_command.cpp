@@ -148,18 +148,8 @@ std::string render_svg(const store::Snapshot& s, std::optional<double> fstar) {
 }  // namespace
 
 int render_command(int argc, char** argv) {
-  std::string db_path = "results.db";
-  std::int64_t snapshot_id = 0;
-  double fstar = 0.0;
-  std::string output;
-  bool quiet = false;
-  po::options_description opts("netan render options");
-  opts.add_options()("help,h", "show this help and exit")(
-      "db", po::value(&db_path)->default_value(db_path), "results database")(
-      "snapshot", po::value(&snapshot_id)->required(), "snapshot id")(
-      "fstar", po::value(&fstar), "also draw the force network F_n > f* <F_n>")(
-      "output,o", po::value(&output), "SVG file (default: snapshot_ID.svg); '-': standard output")(
-      "quiet,q", po::bool_switch(&quiet), "no 'wrote FILE' message on stderr");
+  RenderOptions o;
+  const po::options_description opts = o.options();
   po::variables_map vm;
   if (!parse_options(
           argc, argv, opts,
@@ -170,20 +160,16 @@ int render_command(int argc, char** argv) {
           "it on standard output.\n\n",
           vm))
     return 0;
-  std::optional<double> threshold;
-  if (vm.count("fstar")) {
-    if (!(fstar >= 0.0 && std::isfinite(fstar)))
-      usage_error("--fstar {}: must be a finite number >= 0", fstar);
-    threshold = fstar;
-  }
-  if (output.empty()) output = fmt::format("snapshot_{}.svg", snapshot_id);
+  o.validate();
+  const std::string output =
+      o.output.empty() ? fmt::format("snapshot_{}.svg", o.snapshot) : o.output;
 
-  store::Database db(db_path, store::OpenMode::ReadOnly);
-  const store::Snapshot s = store::SnapshotStore(db).read(snapshot_id);
-  app::Output out(output);
-  out.write(render_svg(s, threshold));
+  app::Output out(output);  // first: an unusable path is refused before the database is read
+  store::Database db(o.db, store::OpenMode::ReadOnly);
+  const store::Snapshot s = store::SnapshotStore(db).read(o.snapshot);
+  out.write(render_svg(s, o.fstar));
   out.commit();
-  if (!quiet && !out.is_stdout()) fmt::print(stderr, "wrote {}\n", out.name());
+  if (!o.quiet && !out.is_stdout()) fmt::print(stderr, "wrote {}\n", out.name());
   return 0;
 }
 

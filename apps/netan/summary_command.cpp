@@ -208,17 +208,8 @@ void print_table(app::Output& out, const store::AnalysisRecord& analysis,
 }  // namespace
 
 int summary_command(int argc, char** argv) {
-  std::string db_path = "results.db";
-  std::int64_t analysis_id = 0;
-  po::options_description opts("netan summary options");
-  opts.add_options()("help,h", "show this help and exit")(
-      "db", po::value(&db_path)->default_value(db_path), "results database")(
-      "analysis", po::value(&analysis_id), "analysis id (default: the most recent)")(
-      "csv", "CSV with a header instead of a table")(
-      "json",
-      "a JSON array of one object per state (the CSV's columns as keys) instead of a table")(
-      "sweep", po::value<std::string>(), "only the states of this sweep (netan label)")(
-      "role", po::value<std::string>(), "only the states of this role: measurement, reference...");
+  SummaryOptions o;
+  const po::options_description opts = o.options();
   po::variables_map vm;
   if (!parse_options(
           argc, argv, opts,
@@ -235,31 +226,27 @@ int summary_command(int argc, char** argv) {
           "undefined CI, n < 2: empty in CSV, null in JSON).\n\n",
           vm))
     return 0;
-  if (vm.count("csv") && vm.count("json")) usage_error("--csv and --json exclude each other");
+  o.validate();
 
-  StateFilter filter;
-  if (vm.count("sweep")) filter.sweep = vm["sweep"].as<std::string>();
-  if (vm.count("role")) {
-    filter.role = vm["role"].as<std::string>();
-    if (*filter.role != "anneal" && *filter.role != "measurement" && *filter.role != "reference")
-      usage_error("--role {}: must be anneal, measurement or reference", *filter.role);
-  }
-  store::Database db(db_path, store::OpenMode::ReadOnly);
+  const StateFilter filter{o.sweep, o.role};
+  store::Database db(o.db, store::OpenMode::ReadOnly);
   store::MetricStore metrics(db);
   std::optional<store::AnalysisRecord> analysis;
-  if (vm.count("analysis")) {
-    analysis = metrics.get_analysis(analysis_id);
-    if (!analysis) usage_error("database '{}' has no analysis {}", db_path, analysis_id);
+  if (o.analysis) {
+    analysis = metrics.get_analysis(*o.analysis);
+    if (!analysis)
+      usage_error("--analysis {}: database '{}' has no analysis {}", *o.analysis, o.db,
+                  *o.analysis);
   } else {
     const auto all = metrics.analyses();
-    if (all.empty()) usage_error("database '{}' has no analyses: run netan analyze", db_path);
+    if (all.empty()) usage_error("database '{}' has no analyses: run netan analyze", o.db);
     analysis = all.back();
   }
   const auto states = read_states(db, analysis->analysis_id, filter);
   app::Output out("-");
-  if (vm.count("csv"))
+  if (o.csv)
     print_csv(out, analysis->analysis_id, states);
-  else if (vm.count("json"))
+  else if (o.json)
     print_json(out, analysis->analysis_id, states);
   else
     print_table(out, *analysis, states);

@@ -3,8 +3,10 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "gn/app/output.hpp"
 #include "gn/core/error.hpp"
@@ -14,17 +16,49 @@ namespace gn::app {
 
 namespace po = boost::program_options;
 
+void store_argv(int argc, char** argv, const po::options_description& options,
+                po::variables_map& vm, const char* positional) {
+  // Without a positional option, the words land in a hidden one so that they can be named in
+  // the message.
+  constexpr const char* kStray = "gn-positional-word";
+  po::options_description all;
+  all.add(options);
+  if (!positional) all.add_options()(kStray, po::value<std::vector<std::string>>());
+  po::positional_options_description words;
+  words.add(positional ? positional : kStray, -1);
+  po::parsed_options parsed =
+      po::command_line_parser(argc, argv).options(all).positional(words).run();
+  for (const po::option& o : parsed.options) {
+    if (o.string_key == kStray && !o.value.empty())
+      usage_error("unexpected word {} (every value follows its option, as in --name VALUE)",
+                  gn::quoted(o.value.front()));
+  }
+  po::store(parsed, vm);  // while `all`, which `parsed` points to, lives
+}
+
+po::parsed_options parse_config(const std::string& file, const po::options_description& options) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    usage_error("--config {}: {}", gn::quoted(file),
+                std::filesystem::exists(file, ec) ? "not a regular file" : "no such file");
+  std::ifstream in(file);
+  if (!in) usage_error("cannot read config file {}", gn::quoted(file));
+  po::parsed_options parsed = po::parse_config_file(in, options);
+  if (in.bad()) usage_error("cannot read config file {}", gn::quoted(file));
+  return parsed;
+}
+
 bool parse_command_line(int argc, char** argv, const ToolText& tool, SharedOptions shared,
-                        const po::options_description& extra,
-                        const po::options_description& params, po::variables_map& vm) {
-  std::int64_t resume = 0;
+                        const po::options_description& extra, const po::options_description& params,
+                        po::variables_map& vm) {
   po::options_description general(fmt::format("{} options", tool.name));
   general.add_options()("help,h", "show this help and exit")(
       "version", "show the version and exit")("db", po::value(&shared.db)->default_value(shared.db),
                                               "results database (SQLite)")(
       "config", po::value<std::string>(), "read options from FILE (name = value lines)")(
-      "resume", po::value(&resume), "resume the unfinished run RUN_ID with its stored parameters")(
-      "progress-every", po::value(&shared.progress_every)->default_value(shared.progress_every),
+      "resume", strict_value("resume", shared.resume),
+      "resume the unfinished run RUN_ID with its stored parameters")(
+      "progress-every", strict_default("progress-every", shared.progress_every),
       "seconds between progress lines on stderr")(
       "quiet,q", po::bool_switch(&shared.quiet),
       "no progress or other messages on stderr (warnings and errors still); the data on stdout "
@@ -33,7 +67,7 @@ bool parse_command_line(int argc, char** argv, const ToolText& tool, SharedOptio
   po::options_description all;
   all.add(general).add(params);
 
-  po::store(po::parse_command_line(argc, argv, all), vm);
+  store_argv(argc, argv, all, vm);
   if (vm.count("help")) {
     std::ostringstream help;
     help << tool.usage << '\n' << all << '\n';
@@ -45,13 +79,9 @@ bool parse_command_line(int argc, char** argv, const ToolText& tool, SharedOptio
     return false;
   }
   if (vm.count("config")) {
-    const auto file = vm["config"].as<std::string>();
-    std::ifstream in(file);
-    if (!in) usage_error("cannot read config file '{}'", file);
-    po::store(po::parse_config_file(in, all), vm);
+    po::store(parse_config(vm["config"].as<std::string>(), all), vm);
   }
   po::notify(vm);
-  if (vm.count("resume")) shared.resume = resume;
   return true;
 }
 

@@ -15,9 +15,14 @@
 namespace gn::app {
 namespace {
 
-/// The error line; never throws (standard error may be the broken pipe).
+/// The error line, made one line (control bytes escaped, length capped, whatever threw);
+/// never throws (standard error may be the broken pipe).
 void say(const char* tool, const char* what, const char* hint = "") noexcept {
-  std::fprintf(stderr, "%s: error: %s%s\n", tool, what, hint);
+  try {
+    std::fprintf(stderr, "%s: error: %s%s\n", tool, one_line(what).c_str(), hint);
+  } catch (...) {  // no memory for the escaped copy
+    std::fprintf(stderr, "%s: error: %s%s\n", tool, what, hint);
+  }
 }
 
 /// Ends the process as a write to a closed pipe does by default: killed by SIGPIPE (status 141

@@ -23,6 +23,13 @@ mode_t new_file_mode() {
   return 0666 & ~mask;
 }
 
+/// Errors of creating a file that say the path itself is unusable (the user's choice: exit 2),
+/// not that the environment failed while writing (a full disk, an I/O error: exit 1).
+bool refused_path(int error) {
+  return error == EACCES || error == EPERM || error == EROFS || error == ENAMETOOLONG ||
+         error == ELOOP || error == EISDIR;
+}
+
 }  // namespace
 
 Output::Output(std::string path) : path_(std::move(path)) {
@@ -39,7 +46,11 @@ Output::Output(std::string path) : path_(std::move(path)) {
   if (exists && S_ISDIR(st.st_mode)) usage_error("cannot write '{}': it is a directory", path_);
   if (exists && !S_ISREG(st.st_mode)) {
     fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-    if (fd_ < 0) fail("open", errno);
+    if (fd_ < 0) {
+      const int error = errno;
+      if (refused_path(error)) usage_error("cannot write '{}': {}", path_, std::strerror(error));
+      fail("open", error);
+    }
     return;
   }
   const std::filesystem::path target(path_);
@@ -50,6 +61,8 @@ Output::Output(std::string path) : path_(std::move(path)) {
     const int error = errno;
     if (error == ENOENT || error == ENOTDIR)
       usage_error("cannot write '{}': no directory '{}'", path_, dir.string());
+    if (refused_path(error))
+      usage_error("cannot write '{}' in '{}': {}", path_, dir.string(), std::strerror(error));
     fail("create a file for", error);
   }
   temp_ = std::move(temp);

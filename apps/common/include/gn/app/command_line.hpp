@@ -6,8 +6,81 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <vector>
+
+#include "gn/app/run_params.hpp"
+#include "gn/core/error.hpp"
 
 namespace gn::app {
+
+namespace detail {
+template <typename T>
+struct Optional : std::false_type {};
+template <typename T>
+struct Optional<std::optional<T>> : std::true_type {
+  using type = T;
+};
+}  // namespace detail
+
+namespace detail {
+/// Parses `word`, the value of --NAME, whole into `value`; UsageError "--NAME 'WORD' is ..."
+/// otherwise.
+template <typename T>
+void parse_word(const char* name, const std::string& word, T& value) {
+  const std::string why = parse_text(word, value);
+  if (!why.empty()) usage_error("--{} {} is {}", name, gn::quoted(word), why);
+}
+}  // namespace detail
+
+/// The one way an option's word becomes a value: read as text, then parsed whole by
+/// parse_text into `target` (a number, a string, or an optional of either), so that
+/// `--seed -1` or `--n 4294967360x` is refused instead of wrapped or cut short. Throws
+/// UsageError "--NAME 'WORD' is not ..." (exit 2) when notified with a bad word.
+template <typename T>
+boost::program_options::typed_value<std::string>* strict_value(const char* name, T& target) {
+  return boost::program_options::value<std::string>()->notifier(
+      [name, &target](const std::string& word) {
+        if constexpr (detail::Optional<T>::value) {
+          typename detail::Optional<T>::type value{};
+          detail::parse_word(name, word, value);
+          target = value;
+        } else {
+          detail::parse_word(name, word, target);
+        }
+      });
+}
+
+/// strict_value for an option of several words (`--run 3 5 8`, also given repeatedly): each
+/// word parsed whole into one element of `target`.
+template <typename T>
+boost::program_options::typed_value<std::vector<std::string>>* strict_list(const char* name,
+                                                                           std::vector<T>& target) {
+  return boost::program_options::value<std::vector<std::string>>()->multitoken()->notifier(
+      [name, &target](const std::vector<std::string>& words) {
+        target.assign(words.size(), T{});
+        for (std::size_t k = 0; k < words.size(); ++k)
+          detail::parse_word(name, words[k], target[k]);
+      });
+}
+
+/// strict_value with the current value of `target` as the default (shown by --help).
+template <typename T>
+boost::program_options::typed_value<std::string>* strict_default(const char* name, T& target) {
+  return strict_value(name, target)->default_value(param_text(target));
+}
+
+/// Parses argv against `options` into `vm`. Words that belong to no option go to the option
+/// named `positional` (e.g. "files" for `netan import ... FILES...`), if given; otherwise they
+/// are refused (UsageError naming the first), not dropped: `tapsim --gamma 4 8` must not quietly
+/// run Gamma = 4.
+void store_argv(int argc, char** argv, const boost::program_options::options_description& options,
+                boost::program_options::variables_map& vm, const char* positional = nullptr);
+
+/// Parses the --config FILE (a regular file of name = value lines) against `options`;
+/// UsageError if it is missing, unreadable or a directory.
+boost::program_options::parsed_options parse_config(
+    const std::string& file, const boost::program_options::options_description& options);
 
 /// What --help and --version print.
 struct ToolText {
@@ -30,7 +103,7 @@ boost::program_options::options_description run_param_options(const char* captio
                                                                Config& config, Visit visit) {
   boost::program_options::options_description params(caption);
   visit(config, [&](const char* name, auto& value, const char* help) {
-    params.add_options()(name, boost::program_options::value(&value)->default_value(value), help);
+    params.add_options()(name, strict_default(name, value), help);
   });
   return params;
 }

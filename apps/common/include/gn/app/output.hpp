@@ -35,7 +35,9 @@ class BrokenPipe : public std::exception {
 /// A regular file (new or existing) is written as a temporary file `.NAME.XXXXXX` beside it and
 /// renamed onto it by commit(); destroyed without commit(), the temporary file is removed. An
 /// existing non-regular file (a device such as /dev/null, a FIFO, a symbolic link) is written in
-/// place. A path in a missing directory, or naming a directory, throws gn::UsageError (exit 2).
+/// place. A path that cannot be written at all (a missing, read-only or unwritable directory,
+/// a directory as the name) throws gn::UsageError (exit 2); create the Output before opening
+/// anything else, so that such a refusal touches no other file.
 class Output {
  public:
   explicit Output(std::string path);
