@@ -83,8 +83,7 @@ void BM_TapCycle512(benchmark::State& state) {
   // Per tap (averaged over iterations; identical in every iteration).
   const auto avg = benchmark::Counter::kAvgIterations;
   state.counters["tap_steps"] = benchmark::Counter(static_cast<double>(steps), avg);
-  state.counters["motion_steps"] =
-      static_cast<double>(motion_steps(tap, bed.config().dt));
+  state.counters["motion_steps"] = static_cast<double>(motion_steps(tap, bed.config().dt));
   state.counters["relax_time"] = benchmark::Counter(relax_time, avg);
   state.counters["rebuilds"] = benchmark::Counter(static_cast<double>(rebuilds), avg);
   state.counters["contacts"] = benchmark::Counter(contacts, avg);

@@ -30,3 +30,7 @@ endfunction()
 foreach(dir core dem store network apps pipeline)
   add_subdirectory(${dir})
 endforeach()
+
+# Every C++ file as clang-format-14 writes it with the repository's .clang-format.
+add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+set_tests_properties(format PROPERTIES SKIP_RETURN_CODE 77)

@@ -28,9 +28,10 @@ std::vector<double> parse_phi_list(const std::string& text) {
     double value = 0.0;
     const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), value);
     if (item.empty() || ec != std::errc() || end != item.data() + item.size())
-      usage_error("--phi: '{}' is not a number (expected a comma-separated list such as "
-                  "0.82,0.85)",
-                  item);
+      usage_error(
+          "--phi: '{}' is not a number (expected a comma-separated list such as "
+          "0.82,0.85)",
+          item);
     out.push_back(value);
     start = comma + 1;
   }
@@ -63,8 +64,7 @@ void Config::validate() {
   const auto t = targets();
   for (std::size_t k = 0; k < t.size(); ++k) {
     if (!(t[k] > phi_start && t[k] <= phi_max))
-      usage_error("--phi {} is outside (phi-start, phi-max] = ({}, {}]", t[k], phi_start,
-                  phi_max);
+      usage_error("--phi {} is outside (phi-start, phi-max] = ({}, {}]", t[k], phi_start, phi_max);
     if (k > 0 && t[k] == t[k - 1]) usage_error("--phi lists {} twice", t[k]);
   }
   phi = fmt::format("{}", fmt::join(t, ","));
@@ -111,9 +111,10 @@ void Config::validate() {
   const double side = std::sqrt(area / phi_max);
   const double reach = ratio + world.skin;
   if (!(side > 2.0 * reach))
-    usage_error("--n {} is too few grains: at phi-max {} the box side {:.3g} is not wider than "
-                "twice the contact reach {:.3g}",
-                n, phi_max, side, reach);
+    usage_error(
+        "--n {} is too few grains: at phi-max {} the box side {:.3g} is not wider than "
+        "twice the contact reach {:.3g}",
+        n, phi_max, side, reach);
 }
 
 store::Params to_params(Config c) {

@@ -30,15 +30,15 @@ struct Config {
   bool json = false;  ///< --json: what the run found as JSON on stdout instead of its id
 
   // The run's parameters (stored in run_params; equal parameters = the same run).
-  std::int64_t n = 1024;                     ///< number of grains (half small, half large)
-  double ratio = 1.4;                        ///< large/small diameter; 1 = monodisperse
+  std::int64_t n = 1024;                        ///< number of grains (half small, half large)
+  double ratio = 1.4;                           ///< large/small diameter; 1 = monodisperse
   std::string phi = "0.8,0.82,0.84,0.85,0.86";  ///< requested packing fractions
-  std::string mode = "relaxed";              ///< "relaxed" or "continuous"
-  std::uint64_t seed = 1;                    ///< seed of the random dilute start
-  double phi_start = 0.45;                   ///< packing fraction of the dilute start
-  double phi_max = 0.90;                     ///< no jamming search beyond this phi
-  dem::CompressionParams compression;        ///< rate, relaxation, jamming test and search
-  dem::PeriodicConfig world;                 ///< contact law, dt, skin
+  std::string mode = "relaxed";                 ///< "relaxed" or "continuous"
+  std::uint64_t seed = 1;                       ///< seed of the random dilute start
+  double phi_start = 0.45;                      ///< packing fraction of the dilute start
+  double phi_max = 0.90;                        ///< no jamming search beyond this phi
+  dem::CompressionParams compression;           ///< rate, relaxation, jamming test and search
+  dem::PeriodicConfig world;                    ///< contact law, dt, skin
 
   /// The requested packing fractions, ascending (phi is kept canonical by validate()).
   [[nodiscard]] std::vector<double> targets() const;

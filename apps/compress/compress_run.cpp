@@ -115,8 +115,8 @@ class Driver {
     if (const auto last = snaps.last(run_id_)) {
       seq = last->meta.seq;
       if (seq < 1 || seq > n_targets)
-        runtime_error("run {}: stored snapshot seq {} is not one of its {} requested phi",
-                      run_id_, seq, n_targets);
+        runtime_error("run {}: stored snapshot seq {} is not one of its {} requested phi", run_id_,
+                      seq, n_targets);
       position = targets[static_cast<std::size_t>(seq - 1)];
       world_.emplace(wc, app::particles_from_rows(last->particles, dem::kUnitDensity),
                      last->meta.box_width, true);

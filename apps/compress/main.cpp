@@ -35,8 +35,9 @@ int compress_main(int argc, char** argv) {
       "print what the run found as JSON instead of its id: {\"run_id\", \"phi_j\" (null if not "
       "found), \"snapshots\": [{\"snapshot_id\", \"seq\", \"phi\", \"pressure\", \"z\", "
       "\"n_rattlers\"}]}");
-  const auto params = gn::app::run_param_options(
-      "run parameters", config, [](auto& c, auto&& add) { gn::compress::visit_run_params(c, add); });
+  const auto params = gn::app::run_param_options("run parameters", config, [](auto& c, auto&& add) {
+    gn::compress::visit_run_params(c, add);
+  });
   po::variables_map vm;
   if (!gn::app::parse_command_line(argc, argv, kText,
                                    {config.db, config.progress_every, config.quiet, config.resume},

@@ -31,8 +31,8 @@ namespace po = boost::program_options;
 namespace gn::netan {
 namespace {
 
-constexpr double kScale = 40.0;   ///< pixels per grain diameter
-constexpr double kMargin = 10.0;  ///< pixels around the box
+constexpr double kScale = 40.0;         ///< pixels per grain diameter
+constexpr double kMargin = 10.0;        ///< pixels around the box
 constexpr double kLegendWidth = 170.0;  // room for the longest label, "F_n > f* <F_n>"
 /// Stroke width of an edge carrying <F_n>, in d (so 0.5 d for 5 <F_n>).
 constexpr double kEdgeWidthAtMean = 0.1;

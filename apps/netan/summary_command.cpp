@@ -10,8 +10,8 @@
 #include <array>
 #include <boost/program_options.hpp>
 #include <cmath>
-#include <limits>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <variant>
@@ -194,8 +194,7 @@ void print_table(app::Output& out, const store::AnalysisRecord& analysis,
   for (const StateRow& s : states) {
     const std::string label =
         s.sweep.empty() ? std::string() : fmt::format("  [sweep {}, {}]", s.sweep, s.role);
-    out.print("\n{}  n = {} (seq {}..{}){}\n", state_name(s), s.n, s.first_seq, s.last_seq,
-              label);
+    out.print("\n{}  n = {} (seq {}..{}){}\n", state_name(s), s.n, s.first_seq, s.last_seq, label);
     for (std::size_t q = 0; q < kQuantities.size(); ++q) {
       const Stat& st = s.stats[q];
       out.print("  {:<12} {:>12.6g} ± {:<10}\n", kQuantities[q].label, st.mean,

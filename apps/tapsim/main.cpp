@@ -20,9 +20,9 @@ constexpr gn::app::ToolText kText{
 
 int tapsim_main(int argc, char** argv) {
   gn::tapsim::Config config;
-  const auto params = gn::app::run_param_options(
-      "run parameters (defaults from the paper)", config,
-      [](auto& c, auto&& add) { gn::tapsim::visit_run_params(c, add); });
+  const auto params =
+      gn::app::run_param_options("run parameters (defaults from the paper)", config,
+                                 [](auto& c, auto&& add) { gn::tapsim::visit_run_params(c, add); });
   boost::program_options::variables_map vm;
   if (!gn::app::parse_command_line(argc, argv, kText,
                                    {config.db, config.progress_every, config.quiet, config.resume},

@@ -24,8 +24,8 @@ struct Config {
   bool quiet = false;
 
   // The run's parameters (stored in run_params; equal parameters = the same run).
-  std::int64_t n = 512;            ///< number of grains
-  double radius = 0.5;             ///< grain radius [d] (mean radius if polydisperse)
+  std::int64_t n = 512;  ///< number of grains
+  double radius = 0.5;   ///< grain radius [d] (mean radius if polydisperse)
   /// Radii uniform in [radius (1 - p), radius (1 + p)] (0: the paper's monosized disks).
   double polydispersity = 0.0;
   std::int64_t taps = 1000;        ///< taps after the deposit (paper: 500 + 500)

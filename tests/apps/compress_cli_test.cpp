@@ -1,8 +1,7 @@
 // compress as a user runs it: bad input, what a run stores, resume after a kill, finished runs,
 // and netan analysing the periodic packings it makes.
-#include <gtest/gtest.h>
-
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
@@ -29,10 +28,9 @@ using test::TempDir;
 
 /// A small, fast compression: 64 grains, ten times the default rate, a coarse probe grid.
 std::vector<std::string> compress(const std::string& db, std::vector<std::string> extra) {
-  std::vector<std::string> argv = {GN_COMPRESS,   "--db",         db,     "--n",
-                                   "64",          "--rate",       "1e-2", "--probe-from",
-                                   "0.76",        "--probe-step", "0.02", "--phi-j-tol",
-                                   "0.004",       "-q"};
+  std::vector<std::string> argv = {
+      GN_COMPRESS, "--db",         db,     "--n",         "64",    "--rate", "1e-2", "--probe-from",
+      "0.76",      "--probe-step", "0.02", "--phi-j-tol", "0.004", "-q"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   return argv;
 }
@@ -101,13 +99,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(BadInput{{"--bogus", "1"}, "bogus"}, BadInput{{"--n", "-5"}, "-5"},
                       BadInput{{"--n", "4"}, "too few grains"},
                       BadInput{{"--ratio", "0.7"}, "--ratio"},
-                      BadInput{{"--phi", "0.82,abc"}, "abc"},
-                      BadInput{{"--phi", "0.3"}, "0.3"},
+                      BadInput{{"--phi", "0.82,abc"}, "abc"}, BadInput{{"--phi", "0.3"}, "0.3"},
                       BadInput{{"--phi", "0.85,0.82,0.85"}, "twice"},
-                      BadInput{{"--phi", "0.95"}, "0.95"},
-                      BadInput{{"--mode", "fast"}, "fast"},
-                      BadInput{{"--rate", "-1"}, "--rate"},
-                      BadInput{{"--mu", "-0.5"}, "--mu"},
+                      BadInput{{"--phi", "0.95"}, "0.95"}, BadInput{{"--mode", "fast"}, "fast"},
+                      BadInput{{"--rate", "-1"}, "--rate"}, BadInput{{"--mu", "-0.5"}, "--mu"},
                       BadInput{{"--monodisperse", "--ratio", "1.4"}, "--monodisperse"},
                       BadInput{{"--resume", "7"}, "no compress run 7"}));
 
@@ -154,8 +149,9 @@ TEST(Compress, StoresEachRequestedPhiTheJammingPointAndAnalysablePeriodicPacking
       EXPECT_NE(r.out.find(row), std::string::npos) << row << " in " << r.out;
     }
     EXPECT_EQ(r.out.substr(r.out.size() - 3), "]}\n");
-    EXPECT_EQ(query_int(db, "SELECT count(*) FROM runs WHERE tool = 'compress' AND status ="
-                            " 'finished'"),
+    EXPECT_EQ(query_int(db,
+                        "SELECT count(*) FROM runs WHERE tool = 'compress' AND status ="
+                        " 'finished'"),
               1);
     EXPECT_EQ(query_int(db, "SELECT count(*) FROM snapshots"), 2);
     // The box side is set so that sum(pi r^2) / side^2 is the requested phi; recomputing it
@@ -178,14 +174,16 @@ TEST(Compress, StoresEachRequestedPhiTheJammingPointAndAnalysablePeriodicPacking
       const double p = pressure_from_rows(s);
       EXPECT_NEAR(*s.meta.pressure, p, 1e-12 * std::fabs(p)) << "seq " << meta.seq;
     }
-    EXPECT_EQ(query_int(db, "SELECT count(*) FROM snapshots WHERE box_height IS NULL OR"
-                            " box_height != box_width OR pressure IS NULL OR z IS NULL"),
+    EXPECT_EQ(query_int(db,
+                        "SELECT count(*) FROM snapshots WHERE box_height IS NULL OR"
+                        " box_height != box_width OR pressure IS NULL OR z IS NULL"),
               0);
     // Z is 2 E / N of the stored contacts, all between grains.
     EXPECT_EQ(query_int(db, "SELECT count(*) FROM contacts WHERE j < 0"), 0);
-    EXPECT_EQ(query_int(db, "SELECT count(*) FROM snapshots s WHERE abs(z - 2.0 * (SELECT"
-                            " count(*) FROM contacts c WHERE c.snapshot_id = s.snapshot_id)"
-                            " / n_particles) > 1e-12"),
+    EXPECT_EQ(query_int(db,
+                        "SELECT count(*) FROM snapshots s WHERE abs(z - 2.0 * (SELECT"
+                        " count(*) FROM contacts c WHERE c.snapshot_id = s.snapshot_id)"
+                        " / n_particles) > 1e-12"),
               0);
     // Frictionless phi_J of small bidisperse systems is near 0.84; a relaxed packing at 0.80
     // is far below it (pressure ~ 0) and one at 0.86 far above (pressure ~ kn (phi - phi_J)).
@@ -203,15 +201,16 @@ TEST(Compress, StoresEachRequestedPhiTheJammingPointAndAnalysablePeriodicPacking
   ASSERT_EQ(a.exit_code, 0) << a.err;
   store::Database db(path, store::OpenMode::ReadOnly);
   EXPECT_EQ(query_int(db, "SELECT count(*) FROM network_metrics"), 2);
-  EXPECT_EQ(query_int(db, "SELECT count(*) FROM network_metrics m JOIN snapshots s"
-                          " USING (snapshot_id) WHERE m.n_nodes != s.n_particles"),
+  EXPECT_EQ(query_int(db,
+                      "SELECT count(*) FROM network_metrics m JOIN snapshots s"
+                      " USING (snapshot_id) WHERE m.n_nodes != s.n_particles"),
             0);
 }
 
 TEST(Compress, ResumeAfterAKillReproducesTheUninterruptedRunExactly) {
   TempDir dir;
-  const std::vector<std::string> params = {"--phi", "0.7,0.74,0.78,0.8,0.82,0.84,0.86",
-                                           "--seed", "3"};
+  const std::vector<std::string> params = {"--phi", "0.7,0.74,0.78,0.8,0.82,0.84,0.86", "--seed",
+                                           "3"};
   const std::string whole = dir.file("whole.db");
   ASSERT_EQ(run_process(compress(whole, params), dir.file("whole")).exit_code, 0);
 
@@ -251,12 +250,13 @@ TEST(Compress, ContinuousModeStoresTheMovingPackingOnTheCompressionTrajectory) {
   const std::string path = dir.file("c.db");
   // 0.81 and 0.815: no probe-grid point (0.76, 0.78, ...) between them, so the trajectory
   // goes from one to the other in one run of compression steps.
-  const auto r = run_process(compress(path, {"--phi", "0.81,0.815", "--mode", "continuous"}),
-                             dir.file("run"));
+  const auto r =
+      run_process(compress(path, {"--phi", "0.81,0.815", "--mode", "continuous"}), dir.file("run"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   store::Database db(path, store::OpenMode::ReadOnly);
-  EXPECT_EQ(query_int(db, "SELECT count(*) FROM run_params WHERE name = 'mode' AND"
-                          " value = 'continuous'"),
+  EXPECT_EQ(query_int(db,
+                      "SELECT count(*) FROM run_params WHERE name = 'mode' AND"
+                      " value = 'continuous'"),
             1);
   store::SnapshotStore snaps(db);
   const auto list = snaps.list(1);

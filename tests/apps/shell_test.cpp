@@ -151,7 +151,8 @@ TEST_F(Shell, SummaryCsvImportsIntoSqliteAndJsonAgreesWithIt) {
   // The first state (states are listed by increasing Gamma): its phi mean, computed here from
   // the stored snapshots of the run with the lowest Gamma.
   store::Database db(dir_.file("s.db"), store::OpenMode::ReadOnly);
-  store::Statement first(db, "SELECT run_id FROM snapshots WHERE seq > 0 ORDER BY gamma, run_id LIMIT 1");
+  store::Statement first(
+      db, "SELECT run_id FROM snapshots WHERE seq > 0 ORDER BY gamma, run_id LIMIT 1");
   ASSERT_TRUE(first.step());
   const std::int64_t run = first.column_int(0);
   store::Statement st(db, "SELECT phi FROM snapshots WHERE run_id = ? AND seq > 1 ORDER BY seq");
@@ -170,11 +171,12 @@ TEST_F(Shell, SummaryCsvImportsIntoSqliteAndJsonAgreesWithIt) {
 }
 
 TEST_F(Shell, HeadEndsThePipelineWithoutAnErrorLine) {
-  const auto r = sh(dir_,
-                    "$netan summary --db s.db --csv | head -1\n"
-                    "echo \"netan ${PIPESTATUS[0]}\"\n"
-                    "$netan export --db s.db --snapshot 4 --format extxyz --table disks -o - | head -1\n"
-                    "$netan render --db s.db --snapshot 4 -o - | grep -c '<circle'\n");
+  const auto r =
+      sh(dir_,
+         "$netan summary --db s.db --csv | head -1\n"
+         "echo \"netan ${PIPESTATUS[0]}\"\n"
+         "$netan export --db s.db --snapshot 4 --format extxyz --table disks -o - | head -1\n"
+         "$netan render --db s.db --snapshot 4 -o - | grep -c '<circle'\n");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   const auto header = r.out.substr(0, r.out.find('\n'));

@@ -1,8 +1,7 @@
 // tapsim as a user runs it: bad input, resume after a kill, finished runs, concurrent writers.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-
-#include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
@@ -74,21 +73,19 @@ TEST_P(TapsimBadInput, ExitsTwoWithOneLineAndLeavesTheDatabaseUnchanged) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, TapsimBadInput,
-    ::testing::Values(BadInput{{"--gamma", "4", "--bogus", "1"}, "bogus"},
-                      BadInput{{"--gamma", "4", "--n", "0"}, "--n"},
-                      BadInput{{"--gamma", "4", "--n", "-5"}, "-5"},
-                      BadInput{{"--gamma", "-1"}, "--gamma"},
-                      BadInput{{"--gamma", "4", "--width", "0.9"}, "0.9"},
-                      BadInput{{"--gamma", "4", "--taps", "-1"}, "--taps"},
-                      BadInput{{"--gamma", "four"}, "gamma"},
-                      BadInput{{"--gamma", "4", "--dt", "0"}, "--dt"},
-                      BadInput{{"--gamma", "4", "--polydispersity", "0.5"}, "--polydispersity"},
-                      BadInput{{"--gamma", "4", "--polydispersity", "0.2", "--width", "1.1"},
-                               "1.1"},
-                      BadInput{{"--gamma", "2", "--init-run", "-1"}, "--init-run must be"},
-                      BadInput{{"--gamma", "2", "--init-run", "9"}, "no tapsim run 9"},
-                      // run 1 has 24 grains in a 4.39 d box
-                      BadInput{{"--gamma", "2", "--init-run", "1"}, "N = 24"}));
+    ::testing::Values(
+        BadInput{{"--gamma", "4", "--bogus", "1"}, "bogus"},
+        BadInput{{"--gamma", "4", "--n", "0"}, "--n"},
+        BadInput{{"--gamma", "4", "--n", "-5"}, "-5"}, BadInput{{"--gamma", "-1"}, "--gamma"},
+        BadInput{{"--gamma", "4", "--width", "0.9"}, "0.9"},
+        BadInput{{"--gamma", "4", "--taps", "-1"}, "--taps"},
+        BadInput{{"--gamma", "four"}, "gamma"}, BadInput{{"--gamma", "4", "--dt", "0"}, "--dt"},
+        BadInput{{"--gamma", "4", "--polydispersity", "0.5"}, "--polydispersity"},
+        BadInput{{"--gamma", "4", "--polydispersity", "0.2", "--width", "1.1"}, "1.1"},
+        BadInput{{"--gamma", "2", "--init-run", "-1"}, "--init-run must be"},
+        BadInput{{"--gamma", "2", "--init-run", "9"}, "no tapsim run 9"},
+        // run 1 has 24 grains in a 4.39 d box
+        BadInput{{"--gamma", "2", "--init-run", "1"}, "N = 24"}));
 
 TEST(Tapsim, RefusesFilesThatAreNotItsDatabaseWithoutTouchingThem) {
   TempDir dir;
@@ -319,9 +316,8 @@ TEST(Tapsim, ARelaxationStoppedAtMaxRelaxIsFlaggedAndWarnedAbout) {
   const std::string db = dir.file("capped.db");
   // 0.015 time units = 150 steps: far too short to settle, and not a multiple of the 100-step
   // check interval (the stored state is the one at the cap, not at the last check).
-  const auto r =
-      run_process(tapsim(db, {"--gamma", "2", "--taps", "3", "--max-relax", "0.015"}),
-                  dir.file("run"));
+  const auto r = run_process(tapsim(db, {"--gamma", "2", "--taps", "3", "--max-relax", "0.015"}),
+                             dir.file("run"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (int seq = 0; seq <= 3; ++seq)
     EXPECT_NE(r.err.find(fmt::format("warning: snapshot {} did not reach equilibrium", seq)),
@@ -355,9 +351,9 @@ TEST(Tapsim, StoredPhiColumnHeightAndRattlersAreThoseOfTheStoredGrainsAndContact
   TempDir dir;
   const std::string db = dir.file("loose.db");
   // A sparse polydisperse layer (8 grains on a 12 d floor): free rollers, unequal masses.
-  const std::vector<std::string> bed = {GN_TAPSIM, "--db",    db,   "--n", "8",
-                                        "--width", "12",      "--gamma", "2",   "--taps",
-                                        "4",       "--polydispersity", "0.2", "-q"};
+  const std::vector<std::string> bed = {
+      GN_TAPSIM,          "--db", db,  "--n", "8", "--width", "12", "--gamma", "2", "--taps", "4",
+      "--polydispersity", "0.2",  "-q"};
   const auto r = run_process(bed, dir.file("run"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(expect_stored_state_matches_rows(db, 1), 0);  // the rattler count is exercised
@@ -380,14 +376,16 @@ TEST(Tapsim, PolydisperseRunStoresItsRadiiAndTheParameterOnlyWhenSet) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "2\n");  // a different run from run 1
   store::Database check(db, store::OpenMode::ReadOnly);
-  store::Statement param(check, "SELECT run_id, value FROM run_params WHERE name = 'polydispersity'");
+  store::Statement param(check,
+                         "SELECT run_id, value FROM run_params WHERE name = 'polydispersity'");
   ASSERT_TRUE(param.step());
   EXPECT_EQ(param.column_int(0), 2);
   EXPECT_EQ(param.column_text(1), "0.1");
   EXPECT_FALSE(param.step());  // run 1 (monosized) does not store it
-  store::Statement radii(check,
-                         "SELECT min(r), max(r), count(DISTINCT r) FROM particles p JOIN snapshots s "
-                         "ON p.snapshot_id = s.snapshot_id WHERE s.run_id = ?");
+  store::Statement radii(
+      check,
+      "SELECT min(r), max(r), count(DISTINCT r) FROM particles p JOIN snapshots s "
+      "ON p.snapshot_id = s.snapshot_id WHERE s.run_id = ?");
   radii.bind(1, std::int64_t{2});
   ASSERT_TRUE(radii.step());
   EXPECT_GE(radii.column_double(0), 0.45);
@@ -501,9 +499,9 @@ TEST(TapsimRelaxCheck, RelaxesEachStoredSnapshotWithTheRunsParametersAndReportsT
   // 0.25 and 0.5 and no contacts. Relaxing them, under any of the stricter criteria, drops
   // the grain straight down (vx = omega = 0 stay exactly 0) to rest on the floor with
   // overlap m g / kn = 1e-5: the phi of that state is known, so every dphi is.
-  const auto made = run_process({GN_TAPSIM, "--db", db, "--n", "1", "--width", "4.39", "--gamma",
-                                 "1", "--taps", "2", "-q"},
-                                dir.file("run"));
+  const auto made = run_process(
+      {GN_TAPSIM, "--db", db, "--n", "1", "--width", "4.39", "--gamma", "1", "--taps", "2", "-q"},
+      dir.file("run"));
   ASSERT_EQ(made.exit_code, 0) << made.err;
   {
     store::Database d(db, store::OpenMode::ReadWrite);
@@ -512,21 +510,23 @@ TEST(TapsimRelaxCheck, RelaxesEachStoredSnapshotWithTheRunsParametersAndReportsT
         " torque = 0, y = (SELECT CASE seq WHEN 1 THEN 1.5 ELSE 2.0 END FROM snapshots s"
         " WHERE s.snapshot_id = particles.snapshot_id)"
         " WHERE snapshot_id IN (SELECT snapshot_id FROM snapshots WHERE seq IN (1, 2))");
-    d.exec("DELETE FROM contacts WHERE snapshot_id IN"
-           " (SELECT snapshot_id FROM snapshots WHERE seq IN (1, 2))");
-    d.exec("UPDATE snapshots SET phi = CASE seq WHEN 1 THEN 0.25 ELSE 0.5 END"
-           " WHERE seq IN (1, 2)");
+    d.exec(
+        "DELETE FROM contacts WHERE snapshot_id IN"
+        " (SELECT snapshot_id FROM snapshots WHERE seq IN (1, 2))");
+    d.exec(
+        "UPDATE snapshots SET phi = CASE seq WHEN 1 THEN 0.25 ELSE 0.5 END"
+        " WHERE seq IN (1, 2)");
   }
   // --discard 0 leaves out the deposit (seq 0), kept as stored.
-  const auto r = run_process({GN_RELAX_CHECK, "--db", db, "--run", "1", "--discard", "0"},
-                             dir.file("check"));
+  const auto r =
+      run_process({GN_RELAX_CHECK, "--db", db, "--run", "1", "--discard", "0"}, dir.file("check"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Stored phi 0.25 and 0.5: mean 0.375, 95% CI 1.96 s / sqrt(2) with s = 0.25 / sqrt(2).
   EXPECT_NE(r.out.find("run 1 (Gamma 1), 2 snapshots; phi = 0.3750 +- 0.2450"), std::string::npos)
       << r.out;
   const double rest = 0.5 - 1e-5, height = rest + 0.5;
-  const double phi = band_area(rest, 0.5, rest - 0.25 * height, rest + 0.25 * height) /
-                     (4.39 * 0.5 * height);
+  const double phi =
+      band_area(rest, 0.5, rest - 0.25 * height, rest + 0.25 * height) / (4.39 * 0.5 * height);
   const double d1 = phi - 0.25, d2 = phi - 0.5;
   for (const char* name : {"stable-steps x10", "v-tol /10", "check-every /10", "all three"}) {
     const auto f = relax_check_row(r.out, name);
@@ -539,8 +539,8 @@ TEST(TapsimRelaxCheck, RelaxesEachStoredSnapshotWithTheRunsParametersAndReportsT
     EXPECT_NEAR(std::stod(f[2]), std::fabs(d2), 5e-3 * std::fabs(d2)) << name;
     EXPECT_EQ(std::stod(f[3]), 0.0) << name;  // one grain: no grain-grain contact, <k> = 0
     EXPECT_EQ(std::stod(f[4]), 0.0) << name;
-    EXPECT_EQ(f[5], "2/2") << name;  // no contact before, the floor after: both changed
-    EXPECT_EQ(f[6], "0") << name;    // none capped
+    EXPECT_EQ(f[5], "2/2") << name;           // no contact before, the floor after: both changed
+    EXPECT_EQ(f[6], "0") << name;             // none capped
     EXPECT_GT(std::stod(f[7]), 0.5) << name;  // it fell (sqrt(2) to the floor from 1.5)
   }
   const auto bad = run_process({GN_RELAX_CHECK, "--db", db, "--run", "9"}, dir.file("bad"));

@@ -250,12 +250,12 @@ TEST(MetricStore, AVersionTwoDatabaseIsMigratedKeepingItsAnalysesValueForValue) 
     ASSERT_EQ(sqlite3_open(path.c_str(), &raw), SQLITE_OK);
     exec_raw(raw, schema_file("001_initial.sql"));
     exec_raw(raw, schema_file("002_network.sql"));
-    exec_raw(raw, fmt::format("PRAGMA application_id = {}; PRAGMA user_version = 2;",
-                              kApplicationId));
+    exec_raw(raw,
+             fmt::format("PRAGMA application_id = {}; PRAGMA user_version = 2;", kApplicationId));
     exec_raw(raw, fmt::format("ATTACH '{}' AS cur", current));
-    for (const char* table : {"runs", "run_params", "snapshots", "particles", "contacts",
-                              "analyses", "network_metrics", "polygon_counts", "force_networks",
-                              "force_histograms"}) {
+    for (const char* table :
+         {"runs", "run_params", "snapshots", "particles", "contacts", "analyses", "network_metrics",
+          "polygon_counts", "force_networks", "force_histograms"}) {
       sqlite3_stmt* st = nullptr;
       ASSERT_EQ(sqlite3_prepare_v2(raw,
                                    fmt::format("SELECT group_concat(name, ', ') FROM "
@@ -267,8 +267,8 @@ TEST(MetricStore, AVersionTwoDatabaseIsMigratedKeepingItsAnalysesValueForValue) 
       ASSERT_EQ(sqlite3_step(st), SQLITE_ROW);
       const std::string columns = reinterpret_cast<const char*>(sqlite3_column_text(st, 0));
       sqlite3_finalize(st);
-      exec_raw(raw, fmt::format("INSERT INTO main.{0} ({1}) SELECT {1} FROM cur.{0}", table,
-                                columns));
+      exec_raw(raw,
+               fmt::format("INSERT INTO main.{0} ({1}) SELECT {1} FROM cur.{0}", table, columns));
     }
     exec_raw(raw, "DETACH cur");
     sqlite3_close(raw);

@@ -40,14 +40,13 @@ Particles random_column(const DepositParams& q) {
   while (p.size() < static_cast<std::size_t>(q.n)) {
     // A grain's radius is drawn once, before its placement attempts (so placement does not
     // bias the sizes); monosized grains draw nothing.
-    const double r = q.polydispersity > 0.0
-                         ? rng.uniform(q.radius * (1.0 - q.polydispersity), r_max)
-                         : q.radius;
+    const double r =
+        q.polydispersity > 0.0 ? rng.uniform(q.radius * (1.0 - q.polydispersity), r_max) : q.radius;
     double x = 0.0, y = 0.0;
     do {
       if (++attempts > max_attempts)
-        runtime_error("could not place {} grains without overlap in a {} x {} column", q.n,
-                      q.width, height);
+        runtime_error("could not place {} grains without overlap in a {} x {} column", q.n, q.width,
+                      height);
       x = rng.uniform(r, q.width - r);
       y = rng.uniform(r, height - r);
     } while (!fits(x, y, r));

@@ -29,8 +29,9 @@ double wrap_coordinate(double x, double side) {
 /// branch-free selects: GCC vectorises each (not one loop with both, nor `x >= side`, whose
 /// select it keeps as a branch under -ftrapping-math; `x - side >= 0` is the same test, as
 /// the difference of two distinct doubles never rounds to 0).
-GN_DEM_AVX2_CLONES void scale_and_wrap(std::size_t n, double scale, double side, double* __restrict x,
-                    double* __restrict xr, double* __restrict y, double* __restrict yr) {
+GN_DEM_AVX2_CLONES void scale_and_wrap(std::size_t n, double scale, double side,
+                                       double* __restrict x, double* __restrict xr,
+                                       double* __restrict y, double* __restrict yr) {
   for (std::size_t k = 0; k < n; ++k) {
     const double vx = x[k] * scale, vy = y[k] * scale;
     const double ux = vx < 0.0 ? side : 0.0;

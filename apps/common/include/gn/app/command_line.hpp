@@ -99,8 +99,8 @@ struct SharedOptions {
 /// One option per run parameter, each defaulting to its current value in the tool's config;
 /// `visit(config, add)` calls add(name, value, help) for each (the tools' visit_run_params).
 template <typename Config, typename Visit>
-boost::program_options::options_description run_param_options(const char* caption,
-                                                               Config& config, Visit visit) {
+boost::program_options::options_description run_param_options(const char* caption, Config& config,
+                                                              Visit visit) {
   boost::program_options::options_description params(caption);
   visit(config, [&](const char* name, auto& value, const char* help) {
     params.add_options()(name, strict_default(name, value), help);

@@ -1,8 +1,8 @@
 // The tools' data streams: standard output and output files with every write checked, files
 // replaced atomically, "-" for standard input or output, and a broken pipe ending quietly.
 //
-// The contract every tool follows (docs/tools.md, "Shell use"): standard output carries data only, in a
-// stated format; messages go to standard error. A data file is written to a temporary file in
+// The contract every tool follows (docs/tools.md, "Shell use"): standard output carries data only,
+// in a stated format; messages go to standard error. A data file is written to a temporary file in
 // its directory and renamed onto its name only when complete, so a failed export or render
 // leaves the old file (or none) and no partial one. Rejected: writing in place through stdio and
 // checking at exit (a full disk would leave a truncated file), and leaving SIGPIPE at its

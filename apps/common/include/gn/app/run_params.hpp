@@ -64,9 +64,8 @@ void parse_param(const char* name, const std::string& text, T& value) {
 template <typename Config, typename Visit>
 store::Params collect_params(Config config, Visit&& visit) {
   store::Params out;
-  visit(config, [&](const char* name, const auto& value, const char*) {
-    out[name] = param_text(value);
-  });
+  visit(config,
+        [&](const char* name, const auto& value, const char*) { out[name] = param_text(value); });
   return out;
 }
 

@@ -8,8 +8,8 @@
 namespace gn::dem {
 
 struct DepositParams {
-  int n = 512;                  ///< number of grains
-  double radius = 0.5;          ///< grain radius [d] (the mean radius if polydisperse)
+  int n = 512;          ///< number of grains
+  double radius = 0.5;  ///< grain radius [d] (the mean radius if polydisperse)
   /// Radii uniform in [radius (1 - p), radius (1 + p)], mass proportional to area; 0: all
   /// grains of `radius` (the paper's monosized disks, drawn without touching the generator).
   double polydispersity = 0.0;
@@ -19,8 +19,8 @@ struct DepositParams {
 };
 
 /// Random sequential placement of n disks at rest in x in [r, width - r], y >= r, with no
-/// overlaps, filling a column of the given area fraction (of the mean disk area). Let it fall with relax() to get
-/// the random deposit.
+/// overlaps, filling a column of the given area fraction (of the mean disk area). Let it fall with
+/// relax() to get the random deposit.
 Particles random_column(const DepositParams& params);
 
 }  // namespace gn::dem

@@ -51,9 +51,9 @@ class EquilibriumDetector {
 
  private:
   EquilibriumParams p_;
-  std::uint64_t start_ = 0;         ///< step of reset()
-  std::uint64_t stable_since_ = 0;  ///< step at which the current contact set was first seen
-  std::vector<std::int64_t> signature_;       ///< the contact set since stable_since_
+  std::uint64_t start_ = 0;              ///< step of reset()
+  std::uint64_t stable_since_ = 0;       ///< step at which the current contact set was first seen
+  std::vector<std::int64_t> signature_;  ///< the contact set since stable_since_
   std::vector<std::int64_t> next_signature_;  ///< scratch: the contact set at this check
   std::vector<int> count_;                    ///< scratch: contacts per grain
   std::vector<char> roller_;                  ///< scratch: 1 for a free roller
