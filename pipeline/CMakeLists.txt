@@ -7,7 +7,11 @@ if(GN_BUILD_TESTS)
   add_test(NAME pipeline_tiny
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test-tiny.sh ${PROJECT_BINARY_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/tiny-results)
-  set_tests_properties(pipeline_tiny PROPERTIES TIMEOUT 900)
+  # COST: the two longest checks start first under ctest -j, beside the short cases, instead of
+  # last and alone (a fresh build has no timing history to order by; the Slurm check alone
+  # took its 190 s at the end of CI's Release suite, and this one its 400 s at the end of the
+  # sanitizer suite). The timeout allows for it sharing the cores with the other cases there.
+  set_tests_properties(pipeline_tiny PROPERTIES TIMEOUT 1800 COST 1000)
   # The tiny preset through a private single-node Slurm (root only; skipped elsewhere, exit 77).
   # Not in the sanitizer build: it tests the scheduling and the merge, not the tools' memory.
   # Alone: ctest -L slurm.
@@ -15,6 +19,7 @@ if(GN_BUILD_TESTS)
     add_test(NAME pipeline_slurm
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test-slurm.sh ${PROJECT_BINARY_DIR}
               ${CMAKE_CURRENT_BINARY_DIR}/slurm-test)
-    set_tests_properties(pipeline_slurm PROPERTIES TIMEOUT 900 LABELS slurm SKIP_RETURN_CODE 77)
+    set_tests_properties(pipeline_slurm PROPERTIES TIMEOUT 900 LABELS slurm SKIP_RETURN_CODE 77
+      COST 2000)
   endif()
 endif()
