@@ -9,13 +9,19 @@ format="${CLANG_FORMAT:-clang-format-14}"
 # the rest of the suite; scripts/setup-deps.sh installs it.
 command -v "$format" >/dev/null || { echo "check-format: $format not found: skipped" >&2; exit 77; }
 cd "$root"
-bad=()
-while IFS= read -r -d '' f; do
-  "$format" --dry-run -Werror "$f" >/dev/null 2>&1 || bad+=("$f")
-done < <(find apps libs tests bench \( -name '*.cpp' -o -name '*.hpp' \) -print0 | sort -z)
+# One clang-format process for every file; with --dry-run -Werror it prints
+# "FILE:LINE:COL: error: code should be clang-formatted" for each difference.
+mapfile -d '' files < <(find apps libs tests bench \( -name '*.cpp' -o -name '*.hpp' \) -print0 | sort -z)
+status=0
+report="$("$format" --dry-run -Werror "${files[@]}" 2>&1)" || status=$?
+mapfile -t bad < <(sed -n 's/^\([^:]*\):[0-9]*:[0-9]*: error: .*/\1/p' <<<"$report" | sort -u)
+if [ "$status" -ne 0 ] && [ ${#bad[@]} -eq 0 ]; then
+  printf 'check-format: %s failed:\n%s\n' "$format" "$report" >&2
+  exit 1
+fi
 if [ ${#bad[@]} -gt 0 ]; then
   printf 'check-format: %d file(s) differ from clang-format:\n' "${#bad[@]}" >&2
   printf '  %s\n' "${bad[@]}" >&2
   exit 1
 fi
-echo "check-format: all files formatted"
+echo "check-format: all ${#files[@]} files formatted"
