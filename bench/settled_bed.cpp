@@ -1,5 +1,8 @@
 #include "settled_bed.hpp"
 
+#include <map>
+#include <memory>
+
 #include "gn/dem/compression.hpp"
 #include "gn/dem/equilibrium.hpp"
 
@@ -17,8 +20,7 @@ struct Bed {
   dem::RelaxResult relax;
 };
 
-Bed make_bed() {
-  const dem::DepositParams dep = bed_deposit_params();
+Bed make_bed(const dem::DepositParams& dep) {
   dem::WorldConfig config;  // the paper's contact law, dt, gravity
   config.width = dep.width;
   dem::World world(config, dem::random_column(dep));
@@ -29,9 +31,24 @@ Bed make_bed() {
 }  // namespace
 
 const dem::World& settled_bed(dem::RelaxResult* relax) {
-  static const Bed bed = make_bed();  // thread-safe one-time initialisation
+  static const Bed bed = make_bed(bed_deposit_params());  // thread-safe one-time initialisation
   if (relax != nullptr) *relax = bed.relax;
   return bed.world;
+}
+
+const dem::World& settled_bed_of(int n) {
+  const dem::DepositParams paper = bed_deposit_params();
+  if (n == paper.n) return settled_bed();
+  // Benchmarks run on one thread; the beds are kept behind pointers so that references stay.
+  static std::map<int, std::unique_ptr<const Bed>> beds;
+  auto& bed = beds[n];
+  if (!bed) {
+    dem::DepositParams dep = paper;
+    dep.n = n;
+    dep.width = paper.width * n / paper.n;
+    bed = std::make_unique<const Bed>(make_bed(dep));
+  }
+  return bed->world;
 }
 
 const dem::PeriodicWorld& compressed_packing() {

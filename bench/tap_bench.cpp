@@ -4,6 +4,10 @@
 //                   with the default detector, from the settled 512-grain deposit; what tapsim
 //                   does once per snapshot. bench/compare-lammps times LAMMPS on the same work.
 //   BM_Step512      the settled bed stepped at rest: the bare cost of World::step.
+//   BM_TapScaling/N one Gamma = 4 tap as the presets tap (nu = kPaperNu) of a bed of N = 512,
+//                   2048, 8192 grains in a box widened with N (same height): the cost per
+//                   particle-step should not grow with N (cell lists, per-grain work).
+//   BM_StepScaling/N the same beds stepped at rest.
 //
 // items_per_second = particle-steps per second (steps * 512); ns_per_particle_step is its
 // inverse in ns (wall clock, measured around the timed work only). Both use wall-clock time
@@ -24,6 +28,7 @@
 namespace {
 
 using gn::bench::settled_bed;
+using gn::bench::settled_bed_of;
 namespace dem = gn::dem;
 
 using Clock = std::chrono::steady_clock;
@@ -110,5 +115,65 @@ void BM_Step512(benchmark::State& state) {
   state.counters["ns_per_particle_step"] = elapsed_ns / particle_steps;
 }
 BENCHMARK(BM_Step512)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+
+void BM_TapScaling(benchmark::State& state) {
+  const dem::World& bed = settled_bed_of(static_cast<int>(state.range(0)));
+  const auto n = static_cast<double>(bed.particles().size());
+  dem::TapParams tap;  // nu = dem::kPaperNu, as tapsim and the presets tap
+  tap.gamma = 4.0;
+  std::uint64_t steps = 0;
+  double elapsed_ns = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    dem::World world = bed;
+    dem::EquilibriumDetector detector(dem::EquilibriumParams{});
+    state.ResumeTiming();
+    const auto t0 = Clock::now();
+    const dem::RelaxResult r = dem::tap(world, tap, detector);
+    benchmark::DoNotOptimize(world.particles().x.data());
+    const auto t1 = Clock::now();
+    elapsed_ns += ns_between(t0, t1);
+    steps += r.steps;
+  }
+  const double particle_steps = static_cast<double>(steps) * n;
+  state.SetItemsProcessed(static_cast<std::int64_t>(particle_steps));
+  state.counters["ns_per_particle_step"] = elapsed_ns / particle_steps;
+  state.counters["tap_steps"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kAvgIterations);
+  state.counters["width"] = bed.config().width;
+}
+// One tap of 8192 grains is ~2e5 steps (tens of seconds): one iteration each.
+BENCHMARK(BM_TapScaling)
+    ->Arg(512)
+    ->Arg(2048)
+    ->Arg(8192)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+void BM_StepScaling(benchmark::State& state) {
+  dem::World world = settled_bed_of(static_cast<int>(state.range(0)));
+  const auto n = static_cast<double>(world.particles().size());
+  constexpr std::uint64_t kSteps = 1000;
+  const dem::BoxState rest{};
+  double elapsed_ns = 0.0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    for (std::uint64_t s = 0; s < kSteps; ++s) world.step(rest);
+    benchmark::DoNotOptimize(world.particles().x.data());
+    elapsed_ns += ns_between(t0, Clock::now());
+  }
+  const double particle_steps =
+      static_cast<double>(state.iterations()) * static_cast<double>(kSteps) * n;
+  state.SetItemsProcessed(static_cast<std::int64_t>(particle_steps));
+  state.counters["ns_per_particle_step"] = elapsed_ns / particle_steps;
+}
+BENCHMARK(BM_StepScaling)
+    ->Arg(512)
+    ->Arg(2048)
+    ->Arg(8192)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
 
 }  // namespace

@@ -7,6 +7,9 @@
 //                                    settling, the detector's wait), see below
 //   tap_sample sample BED K GAMMA... K taps at each GAMMA, each chain from BED: one CSV line
 //                                    per tap (bench/project-paper reads them)
+//   tap_sample trace BED GAMMA K     K taps at GAMMA, a chain from BED: one CSV line per check of
+//                                    the relaxation (what the contact set and the speeds do on the
+//                                    way to the verdict; docs/studies/tap-time.md)
 //
 // Every tap is what tapsim does per snapshot with the pipeline's parameters: the paper's contact
 // law and dt, nu = dem::kPaperNu (tapsim's default, which the presets use), the default detector
@@ -27,10 +30,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "gn/dem/equilibrium.hpp"
@@ -245,6 +250,102 @@ int phases(const std::string& bed, double gamma, int taps) {
   return 0;
 }
 
+// ---- trace
+
+/// Per grain: contacts (walls included), from the live contacts; and the keys of the contact set.
+void contact_state(const dem::World& world, std::vector<int>& count,
+                   std::vector<std::int64_t>& keys) {
+  count.assign(world.particles().size(), 0);
+  keys.clear();
+  world.for_each_contact([&](std::int32_t i, std::int32_t j) {
+    keys.push_back((static_cast<std::int64_t>(i) << 32) + (j + 8));
+    ++count[static_cast<std::size_t>(i)];
+    if (j >= 0) ++count[static_cast<std::size_t>(j)];
+  });
+  std::sort(keys.begin(), keys.end());
+}
+
+/// The grains a contact key names (j < 0: a wall, none).
+std::pair<std::int32_t, std::int32_t> key_grains(std::int64_t key) {
+  const auto i = static_cast<std::int32_t>(key >> 32);
+  const auto j = static_cast<std::int32_t>(key - (static_cast<std::int64_t>(i) << 32) - 8);
+  return {i, j};
+}
+
+int trace(const std::string& bed, double gamma, int taps) {
+  dem::World world = read_bed(bed);
+  const dem::EquilibriumParams eq{};
+  dem::EquilibriumDetector detector(eq);
+  const dem::TapParams tp = tap_params(gamma);
+  const double dt = world.config().dt;
+  const std::size_t n = world.particles().size();
+  const double a = tp.amplitude(world.config().gravity);
+  const double w = 2.0 * std::numbers::pi * tp.nu;
+  const double duration = 0.5 / tp.nu;
+  // Per check: contacts; changed contacts since the last check (symmetric difference); of
+  // those, the ones between two grains that have at least 2 contacts now and at the last check
+  // (neither a rattler: "backbone" changes); the largest speed (|v|, R|omega|) of the grains
+  // with at least 2 contacts and of all grains; kinetic energy per grain [m g d]; grains
+  // without contact; the detector's verdict.
+  std::printf(
+      "gamma,tap,time,contacts,changes,backbone_changes,vmax_backbone,vmax_all,"
+      "ke_per_grain,untouched,verdict\n");
+  std::vector<int> count, last_count;
+  std::vector<std::int64_t> keys, last_keys, diff;
+  for (int t = 1; t <= taps; ++t) {
+    // The tap: the box motion as dem::tap does it.
+    for (std::uint64_t k = 1; static_cast<double>(k) * dt < duration; ++k) {
+      const double time = static_cast<double>(k) * dt;
+      world.step(dem::BoxState{a * std::sin(w * time), a * w * std::cos(w * time)});
+    }
+    world.step(dem::BoxState{0.0, 0.0});
+    const std::uint64_t start = world.steps();
+    const auto max_steps = static_cast<std::uint64_t>(std::ceil(eq.max_relax / dt));
+    detector.reset(start);
+    last_keys.clear();
+    last_count.assign(n, 0);
+    while (true) {
+      const bool done = detector.update(world);
+      if ((world.steps() - start) % eq.check_every == 0) {
+        contact_state(world, count, keys);
+        diff.clear();
+        std::set_symmetric_difference(keys.begin(), keys.end(), last_keys.begin(), last_keys.end(),
+                                      std::back_inserter(diff));
+        int backbone = 0;
+        for (const std::int64_t key : diff) {
+          const auto [i, j] = key_grains(key);
+          const auto held = [&](std::int32_t g) {
+            return g < 0 || (count[static_cast<std::size_t>(g)] >= 2 &&
+                             last_count[static_cast<std::size_t>(g)] >= 2);
+          };
+          if (held(i) && held(j)) ++backbone;
+        }
+        const dem::Particles& p = world.particles();
+        double vb = 0.0, va = 0.0, ke = 0.0;
+        int untouched = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+          const double v2 = p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k];
+          const double spin = p.r[k] * p.omega[k];
+          const double v = std::sqrt(std::max(v2, spin * spin));
+          va = std::max(va, v);
+          if (count[k] >= 2) vb = std::max(vb, v);
+          if (count[k] == 0) ++untouched;
+          ke += 0.5 * v2 / p.inv_mass[k] + 0.5 * p.omega[k] * p.omega[k] / p.inv_inertia[k];
+        }
+        std::printf("%g,%d,%.4f,%zu,%zu,%d,%.3e,%.3e,%.3e,%d,%d\n", gamma, t,
+                    static_cast<double>(world.steps() - start) * dt, keys.size(), diff.size(),
+                    backbone, vb, va, ke / static_cast<double>(n), untouched, done ? 1 : 0);
+        std::swap(keys, last_keys);
+        std::swap(count, last_count);
+      }
+      if (done || world.steps() - start >= max_steps) break;
+      world.step(dem::BoxState{0.0, 0.0});
+    }
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 // ---- sample
 
 int sample(const std::string& bed_path, int taps, const std::vector<double>& gammas) {
@@ -272,7 +373,8 @@ int sample(const std::string& bed_path, int taps, const std::vector<double>& gam
 
 int usage() {
   std::fprintf(stderr,
-               "usage: tap_sample anneal OUT | phases BED GAMMA TAPS | sample BED TAPS GAMMA...\n");
+               "usage: tap_sample anneal OUT | phases BED GAMMA TAPS | trace BED GAMMA TAPS | "
+               "sample BED TAPS GAMMA...\n");
   return 2;
 }
 
@@ -291,6 +393,8 @@ int main(int argc, char** argv) {
     double gamma = 0.0, taps = 0.0;
     if (mode == "phases" && argc == 5 && parse(argv[3], gamma) && parse(argv[4], taps) && taps >= 1)
       return phases(argv[2], gamma, static_cast<int>(taps));
+    if (mode == "trace" && argc == 5 && parse(argv[3], gamma) && parse(argv[4], taps) && taps >= 1)
+      return trace(argv[2], gamma, static_cast<int>(taps));
     if (mode == "sample" && argc >= 5 && parse(argv[3], taps) && taps >= 1) {
       std::vector<double> gammas;
       for (int k = 4; k < argc; ++k) {

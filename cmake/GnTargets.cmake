@@ -22,6 +22,15 @@ if(GN_SANITIZE)
   target_link_options(gn_sanitizers INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Test executables only: in the sanitizer build they compile at -O1, while the libraries and
+# tools they exercise keep the build type's -O2. Compiling the instrumented test files is most of
+# that build's time and -O1 compiles them 2.5 times faster; the libraries and tools at -O1 would
+# run the suite's simulations, and the tools the CLI tests start, several times slower.
+add_library(gn_test_build INTERFACE)
+if(GN_SANITIZE)
+  target_compile_options(gn_test_build INTERFACE -O1)
+endif()
+
 # gn_add_library(NAME SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
 # Creates gn_<NAME> with alias gn::<NAME>, public headers in libs/<NAME>/include.
 function(gn_add_library name)

@@ -37,13 +37,14 @@ tools: configure
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
-# The same suite under AddressSanitizer + UndefinedBehaviorSanitizer. -O1 -g1 (line tables) is
-# what the sanitizers need for exact reports with file:line; -O2 -g compiled the instrumented
-# test files about 3.4 times slower (166 s against 48 s for netan_cli_test.cpp), and compiling is
-# most of what this target costs.
+# The same suite under AddressSanitizer + UndefinedBehaviorSanitizer, at -O2 -g1 (line tables are
+# what the sanitizers need for file:line reports) and the test files at -O1 (cmake/GnTargets.cmake):
+# compiling the instrumented test files is most of what this target costs, and -O1 compiles them
+# about 2.5 times faster (48 s against 122 s for netan_cli_test.cpp at -O2 -g1), while the libraries
+# and tools at -O2 keep the simulations the tests run fast.
 test-sanitize: setup
 	cmake -S $(ROOT) -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGN_SANITIZE=ON \
-	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
 

@@ -11,7 +11,7 @@ function(gn_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${GN_TEST_SUPPORT_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main
-    gn_determinism gn_warnings gn_sanitizers)
+    gn_determinism gn_warnings gn_sanitizers gn_test_build)
   target_compile_definitions(${name} PRIVATE
     GN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     GN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
