@@ -29,6 +29,8 @@ endif()
 add_library(gn_test_build INTERFACE)
 if(GN_SANITIZE)
   target_compile_options(gn_test_build INTERFACE -O1)
+  # tests/support/sanitized.hpp: the few long tests that skip themselves there.
+  target_compile_definitions(gn_test_build INTERFACE GN_SANITIZED)
 endif()
 
 # gn_add_library(NAME SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])

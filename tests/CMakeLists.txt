@@ -19,8 +19,10 @@ function(gn_add_test name)
   if(ARG_ONE_PROCESS)
     # One CTest test running every case in one process: for a binary of many cheap cases that
     # share an expensive SetUpTestSuite, which a process per case would repeat (hundreds of times).
+    # COST: such a test is one long job (minutes under the sanitizers); it starts early under
+    # ctest -j, beside the short cases, instead of last and alone.
     add_test(NAME ${name} COMMAND ${name} --gtest_brief=1)
-    set_tests_properties(${name} PROPERTIES TIMEOUT 1200)
+    set_tests_properties(${name} PROPERTIES TIMEOUT 1200 COST 500)
   else()
     # Cases are named <test binary>.<Suite>.<Case>, so `ctest -R dem_test` selects one suite.
     gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -5,7 +5,9 @@ gn_add_test(apps_test SOURCES tapsim_cli_test.cpp LIBS gn::store fmt::fmt)
 target_compile_definitions(apps_test PRIVATE GN_TAPSIM="$<TARGET_FILE:tapsim>"
   GN_RELAX_CHECK="$<TARGET_FILE:tapsim-relax-check>")
 add_dependencies(apps_test tapsim tapsim-relax-check)
-gn_add_test(netan_cli_test SOURCES netan_cli_test.cpp LIBS gn::store gn::network)
+# One process: its ~40 cases share one tapped fixture bed, which a process per case would make
+# ~40 times (0.6 s each in Release, ~6 s under the sanitizers).
+gn_add_test(netan_cli_test ONE_PROCESS SOURCES netan_cli_test.cpp LIBS gn::store gn::network)
 target_compile_definitions(netan_cli_test PRIVATE GN_TAPSIM="$<TARGET_FILE:tapsim>"
   GN_NETAN="$<TARGET_FILE:netan>")
 add_dependencies(netan_cli_test tapsim netan)

@@ -5,6 +5,7 @@
 
 #include "gn/dem/compression.hpp"
 #include "gn/dem/periodic_world.hpp"
+#include "sanitized.hpp"
 #include "test_support.hpp"
 
 namespace gn::dem {
@@ -33,6 +34,9 @@ const Probe& lowest_jammed(const JammingScan& s) {
 }
 
 TEST(JammingPoint, FrictionlessNearTheLiteratureAndLowerWithFriction) {
+  // ~3 min under the sanitizers (6 s in Release) for three compressions of 256 grains.
+  GN_SKIP_UNDER_SANITIZERS(
+      "RelaxedPressure's probes (mu 0 and 0.5) and compress_cli_test's jamming searches");
   const JammingScan frictionless = scan(0.0);
   ASSERT_TRUE(frictionless.point.has_value());
   const JammingPoint& j0 = *frictionless.point;

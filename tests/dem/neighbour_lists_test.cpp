@@ -12,6 +12,7 @@
 #include "gn/dem/equilibrium.hpp"
 #include "gn/dem/tap_protocol.hpp"
 #include "gn/dem/world.hpp"
+#include "sanitized.hpp"
 #include "test_support.hpp"
 
 namespace gn::dem {
@@ -137,6 +138,7 @@ TEST(NeighbourLists, WhichPairsTheyHoldChangesNoTrajectory) {
   // touching pairs exert forces, in (i, j) order, so the pairs tracked beyond them must change
   // nothing: the two runs bit-identical through the motion and 3*10^5 steps of flight and
   // landing (~3 s for the all-pairs run). This is what makes the skin a cost, not physics.
+  GN_SKIP_UNDER_SANITIZERS("HoldEveryContactThroughAHardTap, the same tap with the lists rebuilt");
   World lists = settled_bed();
   WorldConfig wide = lists.config();
   wide.skin = 1000.0;
