@@ -7,9 +7,10 @@ gam(role, k) = system(sprintf("awk -F, '$1 == \"%s\" && $2 == %d { print $4; exi
 set multiplot layout 1,2 title 'Packing fraction after every tap'
 set xlabel 'taps since the annealing chain started'; set ylabel 'φ'
 set title '(a) annealing chain (each stage from the end of the one before)'
-plot for [w in KA] f using 'x':(of('anneal', int(w), 'phi')) with linespoints lt int(w)+1 pt 7 ps 0.5 title 'Γ = '.gam('anneal', int(w))
+# x from the same rows as y: rows of the other role must not widen the autoscaled x range.
+plot for [w in KA] f using (of('anneal', int(w), 'x')):(of('anneal', int(w), 'phi')) with linespoints lt int(w)+1 pt 7 ps 0.5 title 'Γ = '.gam('anneal', int(w))
 set title sprintf("(b) measurement runs from the anneal's end; averaged after tap %d", discard)
 set xlabel 'tap'
 set arrow 1 from discard, graph 0 to discard, graph 1 nohead dt 2 lc rgb '#444444'
-plot for [w in KT] f using 'x':(of('measurement', int(w), 'phi')) with linespoints lt int(w)+1 pt 7 ps 0.5 title 'Γ = '.gam('measurement', int(w))
+plot for [w in KT] f using (of('measurement', int(w), 'x')):(of('measurement', int(w), 'phi')) with linespoints lt int(w)+1 pt 7 ps 0.5 title 'Γ = '.gam('measurement', int(w))
 unset multiplot
