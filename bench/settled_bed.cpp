@@ -1,7 +1,6 @@
 #include "settled_bed.hpp"
 
 #include <map>
-#include <memory>
 
 #include "gn/dem/compression.hpp"
 #include "gn/dem/equilibrium.hpp"
@@ -39,16 +38,16 @@ const dem::World& settled_bed(dem::RelaxResult* relax) {
 const dem::World& settled_bed_of(int n) {
   const dem::DepositParams paper = bed_deposit_params();
   if (n == paper.n) return settled_bed();
-  // Benchmarks run on one thread; the beds are kept behind pointers so that references stay.
-  static std::map<int, std::unique_ptr<const Bed>> beds;
-  auto& bed = beds[n];
-  if (!bed) {
+  // Benchmarks run on one thread. A std::map never moves its elements, so references stay valid.
+  static std::map<int, const Bed> beds;
+  auto found = beds.find(n);
+  if (found == beds.end()) {
     dem::DepositParams dep = paper;
     dep.n = n;
     dep.width = paper.width * n / paper.n;
-    bed = std::make_unique<const Bed>(make_bed(dep));
+    found = beds.emplace(n, make_bed(dep)).first;
   }
-  return bed->world;
+  return found->second.world;
 }
 
 const dem::PeriodicWorld& compressed_packing() {

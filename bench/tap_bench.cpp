@@ -39,20 +39,19 @@ double ns_between(Clock::time_point a, Clock::time_point b) {
 }
 
 /// Steps of the tap during which the box moves: k = 1, 2, ... while k dt < 1/(2 nu), as in
-/// dem::tap (3183 for the paper's nu and dt).
-std::uint64_t motion_steps(const dem::TapParams& tap, double dt) {
-  const double duration = 0.5 / tap.nu;
-  std::uint64_t k = 1;
-  while (static_cast<double>(k) * dt < duration) ++k;
-  return k - 1;
+/// dem::tap (3183 for the paper's nu and dt); the motion's last step, with the box at rest,
+/// is not counted.
+std::uint64_t motion_steps(const dem::TapParams& tap, double dt, double g) {
+  std::uint64_t steps = 0;
+  dem::for_each_tap_step(tap, dt, g, [&steps](const dem::BoxState&) { ++steps; });
+  return steps - 1;
 }
 
-void BM_TapCycle512(benchmark::State& state) {
-  const dem::World& bed = settled_bed();
+/// Each iteration taps a fresh copy of `bed` once (dem::tap, the default detector) and times
+/// the tap; counters: ns per particle-step and, per tap, steps, motion steps, relaxation time,
+/// rebuilds, contacts at the end and capped relaxations (identical in every iteration).
+void time_taps(benchmark::State& state, const dem::World& bed, const dem::TapParams& tap) {
   const auto n = static_cast<double>(bed.particles().size());
-  dem::TapParams tap;
-  tap.gamma = 4.0;
-  tap.nu = dem::kLiteralPaperNu;      // the tap of lammps/in.tap (3183 steps of motion)
   const dem::EquilibriumParams eq{};  // the detector defaults, as tapsim uses them
 
   std::uint64_t steps = 0;
@@ -88,19 +87,19 @@ void BM_TapCycle512(benchmark::State& state) {
   // Per tap (averaged over iterations; identical in every iteration).
   const auto avg = benchmark::Counter::kAvgIterations;
   state.counters["tap_steps"] = benchmark::Counter(static_cast<double>(steps), avg);
-  state.counters["motion_steps"] = static_cast<double>(motion_steps(tap, bed.config().dt));
+  state.counters["motion_steps"] =
+      static_cast<double>(motion_steps(tap, bed.config().dt, bed.config().gravity));
   state.counters["relax_time"] = benchmark::Counter(relax_time, avg);
   state.counters["rebuilds"] = benchmark::Counter(static_cast<double>(rebuilds), avg);
   state.counters["contacts"] = benchmark::Counter(contacts, avg);
   state.counters["capped"] = benchmark::Counter(capped, avg);
 }
-// One tap is ~1e5 steps (about a second or more): three iterations, reported in ms.
-BENCHMARK(BM_TapCycle512)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
-void BM_Step512(benchmark::State& state) {
-  dem::World world = settled_bed();
+/// Steps `world` with the box at rest, `steps_per_iteration` steps per iteration;
+/// counter: ns per particle-step.
+void time_steps_at_rest(benchmark::State& state, dem::World world,
+                        std::uint64_t steps_per_iteration) {
   const auto n = static_cast<double>(world.particles().size());
-  const auto steps_per_iteration = static_cast<std::uint64_t>(state.range(0));
   const dem::BoxState rest{};
   double elapsed_ns = 0.0;
   for (auto _ : state) {
@@ -114,32 +113,26 @@ void BM_Step512(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(particle_steps));
   state.counters["ns_per_particle_step"] = elapsed_ns / particle_steps;
 }
+
+void BM_TapCycle512(benchmark::State& state) {
+  dem::TapParams tap;
+  tap.gamma = 4.0;
+  tap.nu = dem::kLiteralPaperNu;  // the tap of lammps/in.tap (3183 steps of motion)
+  time_taps(state, settled_bed(), tap);
+}
+// One tap is ~1e5 steps (about a second or more): three iterations, reported in ms.
+BENCHMARK(BM_TapCycle512)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+void BM_Step512(benchmark::State& state) {
+  time_steps_at_rest(state, settled_bed(), static_cast<std::uint64_t>(state.range(0)));
+}
 BENCHMARK(BM_Step512)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 
 void BM_TapScaling(benchmark::State& state) {
   const dem::World& bed = settled_bed_of(static_cast<int>(state.range(0)));
-  const auto n = static_cast<double>(bed.particles().size());
   dem::TapParams tap;  // nu = dem::kPaperNu, as tapsim and the presets tap
   tap.gamma = 4.0;
-  std::uint64_t steps = 0;
-  double elapsed_ns = 0.0;
-  for (auto _ : state) {
-    state.PauseTiming();
-    dem::World world = bed;
-    dem::EquilibriumDetector detector(dem::EquilibriumParams{});
-    state.ResumeTiming();
-    const auto t0 = Clock::now();
-    const dem::RelaxResult r = dem::tap(world, tap, detector);
-    benchmark::DoNotOptimize(world.particles().x.data());
-    const auto t1 = Clock::now();
-    elapsed_ns += ns_between(t0, t1);
-    steps += r.steps;
-  }
-  const double particle_steps = static_cast<double>(steps) * n;
-  state.SetItemsProcessed(static_cast<std::int64_t>(particle_steps));
-  state.counters["ns_per_particle_step"] = elapsed_ns / particle_steps;
-  state.counters["tap_steps"] =
-      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kAvgIterations);
+  time_taps(state, bed, tap);
   state.counters["width"] = bed.config().width;
 }
 // One tap of 8192 grains is ~2e5 steps (tens of seconds): one iteration each.
@@ -152,21 +145,7 @@ BENCHMARK(BM_TapScaling)
     ->Iterations(1);
 
 void BM_StepScaling(benchmark::State& state) {
-  dem::World world = settled_bed_of(static_cast<int>(state.range(0)));
-  const auto n = static_cast<double>(world.particles().size());
-  constexpr std::uint64_t kSteps = 1000;
-  const dem::BoxState rest{};
-  double elapsed_ns = 0.0;
-  for (auto _ : state) {
-    const auto t0 = Clock::now();
-    for (std::uint64_t s = 0; s < kSteps; ++s) world.step(rest);
-    benchmark::DoNotOptimize(world.particles().x.data());
-    elapsed_ns += ns_between(t0, Clock::now());
-  }
-  const double particle_steps =
-      static_cast<double>(state.iterations()) * static_cast<double>(kSteps) * n;
-  state.SetItemsProcessed(static_cast<std::int64_t>(particle_steps));
-  state.counters["ns_per_particle_step"] = elapsed_ns / particle_steps;
+  time_steps_at_rest(state, settled_bed_of(static_cast<int>(state.range(0))), 1000);
 }
 BENCHMARK(BM_StepScaling)
     ->Arg(512)

@@ -31,7 +31,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -139,10 +138,14 @@ struct Phase {
 };
 
 /// Grain-grain and grain-wall contacts as the detector keys them, in its order.
+/// One key per contact (i, j), j < 0 naming a wall; key_grains inverts it.
+std::int64_t contact_key(std::int32_t i, std::int32_t j) {
+  return (static_cast<std::int64_t>(i) << 32) + (j + 8);
+}
+
 std::vector<std::int64_t> contact_keys(const dem::World& world) {
   std::vector<std::int64_t> keys;
-  for (const dem::ContactRecord& c : world.contacts())
-    keys.push_back((static_cast<std::int64_t>(c.i) << 32) + (c.j + 8));
+  for (const dem::ContactRecord& c : world.contacts()) keys.push_back(contact_key(c.i, c.j));
   return keys;
 }
 
@@ -184,19 +187,13 @@ int phases(const std::string& bed, double gamma, int taps) {
   const dem::TapParams tp = tap_params(gamma);
   const double dt = world.config().dt;
   const double n = static_cast<double>(world.particles().size());
-  const double a = tp.amplitude(world.config().gravity);
-  const double w = 2.0 * std::numbers::pi * tp.nu;
-  const double duration = 0.5 / tp.nu;
   const auto max_steps = static_cast<std::uint64_t>(std::ceil(eq.max_relax / dt));
   std::printf("Gamma %g, nu %g, %d taps from %s\n", gamma, tp.nu, taps, bed.c_str());
   for (int t = 1; t <= taps; ++t) {
     Phase motion, flight, settle, pending;
     // The tap: as dem::tap, step by step.
-    for (std::uint64_t k = 1; static_cast<double>(k) * dt < duration; ++k) {
-      const double time = static_cast<double>(k) * dt;
-      timed_step(world, dem::BoxState{a * std::sin(w * time), a * w * std::cos(w * time)}, motion);
-    }
-    timed_step(world, dem::BoxState{0.0, 0.0}, motion);
+    dem::for_each_tap_step(tp, dt, world.config().gravity,
+                           [&](const dem::BoxState& box) { timed_step(world, box, motion); });
     // The relaxation: as dem::relax.
     const std::uint64_t start = world.steps();
     detector.reset(start);
@@ -258,14 +255,14 @@ void contact_state(const dem::World& world, std::vector<int>& count,
   count.assign(world.particles().size(), 0);
   keys.clear();
   world.for_each_contact([&](std::int32_t i, std::int32_t j) {
-    keys.push_back((static_cast<std::int64_t>(i) << 32) + (j + 8));
+    keys.push_back(contact_key(i, j));
     ++count[static_cast<std::size_t>(i)];
     if (j >= 0) ++count[static_cast<std::size_t>(j)];
   });
   std::sort(keys.begin(), keys.end());
 }
 
-/// The grains a contact key names (j < 0: a wall, none).
+/// The grains a contact_key names (j < 0: a wall, none).
 std::pair<std::int32_t, std::int32_t> key_grains(std::int64_t key) {
   const auto i = static_cast<std::int32_t>(key >> 32);
   const auto j = static_cast<std::int32_t>(key - (static_cast<std::int64_t>(i) << 32) - 8);
@@ -279,9 +276,7 @@ int trace(const std::string& bed, double gamma, int taps) {
   const dem::TapParams tp = tap_params(gamma);
   const double dt = world.config().dt;
   const std::size_t n = world.particles().size();
-  const double a = tp.amplitude(world.config().gravity);
-  const double w = 2.0 * std::numbers::pi * tp.nu;
-  const double duration = 0.5 / tp.nu;
+  const auto max_steps = static_cast<std::uint64_t>(std::ceil(eq.max_relax / dt));
   // Per check: contacts; changed contacts since the last check (symmetric difference); of
   // those, the ones between two grains that have at least 2 contacts now and at the last check
   // (neither a rattler: "backbone" changes); the largest speed (|v|, R|omega|) of the grains
@@ -294,13 +289,9 @@ int trace(const std::string& bed, double gamma, int taps) {
   std::vector<std::int64_t> keys, last_keys, diff;
   for (int t = 1; t <= taps; ++t) {
     // The tap: the box motion as dem::tap does it.
-    for (std::uint64_t k = 1; static_cast<double>(k) * dt < duration; ++k) {
-      const double time = static_cast<double>(k) * dt;
-      world.step(dem::BoxState{a * std::sin(w * time), a * w * std::cos(w * time)});
-    }
-    world.step(dem::BoxState{0.0, 0.0});
+    dem::for_each_tap_step(tp, dt, world.config().gravity,
+                           [&world](const dem::BoxState& box) { world.step(box); });
     const std::uint64_t start = world.steps();
-    const auto max_steps = static_cast<std::uint64_t>(std::ceil(eq.max_relax / dt));
     detector.reset(start);
     last_keys.clear();
     last_count.assign(n, 0);

@@ -32,17 +32,9 @@ RelaxResult relax(World& world, EquilibriumDetector& detector) {
 
 RelaxResult tap(World& world, const TapParams& tap, EquilibriumDetector& detector) {
   if (!(tap.gamma >= 0.0)) usage_error("tap intensity Gamma must be >= 0, got {}", tap.gamma);
-  const double dt = world.config().dt;
-  const double a = tap.amplitude(world.config().gravity);
-  const double w = 2.0 * std::numbers::pi * tap.nu;
-  const double duration = 0.5 / tap.nu;
   const std::uint64_t start = world.steps();
-  // Box time t_k = k dt after the tap starts; the motion covers every t_k < duration.
-  for (std::uint64_t k = 1; static_cast<double>(k) * dt < duration; ++k) {
-    const double t = static_cast<double>(k) * dt;
-    world.step(BoxState{a * std::sin(w * t), a * w * std::cos(w * t)});
-  }
-  world.step(BoxState{0.0, 0.0});
+  for_each_tap_step(tap, world.config().dt, world.config().gravity,
+                    [&world](const BoxState& box) { world.step(box); });
   RelaxResult result = relax(world, detector);
   result.steps = world.steps() - start;
   return result;

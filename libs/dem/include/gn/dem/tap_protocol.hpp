@@ -1,6 +1,7 @@
 // Tapping: half-sine vertical motion of the box, then relaxation to mechanical equilibrium.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <numbers>
 
@@ -38,6 +39,23 @@ struct RelaxResult {
   int rattlers = 0;         ///< free rollers (only contact: the floor) at the end
   std::uint64_t steps = 0;  ///< steps of the whole tap (motion + relaxation)
 };
+
+/// The box motion of one tap, step by step: calls `step(BoxState)` once per integration step
+/// of the motion, with the box at y = A sin(2 pi nu t_k), v = A 2 pi nu cos(2 pi nu t_k) for
+/// t_k = k dt < 1/(2 nu) (k = 1, 2, ...), then once with the box at rest (the step that brings
+/// it to rest). dem::tap steps the world with it; the benchmarks that time or trace a tap step
+/// by step use it too, so that the tap is defined once.
+template <class Step>
+void for_each_tap_step(const TapParams& tap, double dt, double g, Step&& step) {
+  const double a = tap.amplitude(g);
+  const double w = 2.0 * std::numbers::pi * tap.nu;
+  const double duration = 0.5 / tap.nu;
+  for (std::uint64_t k = 1; static_cast<double>(k) * dt < duration; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    step(BoxState{a * std::sin(w * t), a * w * std::cos(w * t)});
+  }
+  step(BoxState{0.0, 0.0});
+}
 
 /// Relaxes with the box at rest until `detector` reports equilibrium or the cap is reached.
 RelaxResult relax(World& world, EquilibriumDetector& detector);
