@@ -13,6 +13,7 @@
 #include "gn/app/validate.hpp"
 #include "gn/core/error.hpp"
 #include "gn/network/force_networks.hpp"
+#include "gn/store/run_store.hpp"
 #include "stored_packing.hpp"
 
 namespace gn::netan {
@@ -75,11 +76,6 @@ void AnalyzeOptions::validate() const {
   app::require_within("--jobs", jobs, 1, kMaxJobs);
 }
 
-void require_role(std::string_view option, std::string_view role) {
-  if (std::find(std::begin(kRoles), std::end(kRoles), role) == std::end(kRoles))
-    usage_error("{} {}: must be anneal, measurement or reference", option, gn::quoted(role));
-}
-
 po::options_description SummaryOptions::options() {
   po::options_description opts("netan summary options");
   opts.add_options()("help,h", "show this help and exit")("db", db_value(db), "results database")(
@@ -96,7 +92,7 @@ po::options_description SummaryOptions::options() {
 void SummaryOptions::validate() const {
   if (analysis) app::require_within("--analysis", *analysis, 1, kMaxId);
   if (csv && json) usage_error("--csv and --json exclude each other");
-  if (role) require_role("--role", *role);
+  if (role) store::require_role("--role", *role);
 }
 
 po::options_description ExportOptions::options() {
@@ -211,7 +207,7 @@ po::options_description LabelOptions::options() {
 void LabelOptions::validate() const {
   record.validate();
   if (sweep.empty()) usage_error("--sweep must name the sweep");
-  require_role("--role", role);
+  store::require_role("--role", role);
   // sweep_runs: an anneal run has a stage, no other run has one.
   if (role == "anneal" && !stage && !record.runs.empty())
     usage_error("--role anneal needs --stage (1: the chain's first)");

@@ -48,11 +48,6 @@ struct AnalyzeOptions {
   void validate() const;
 };
 
-/// The roles a run can have in its sweep (the `sweep_runs.role` of schemas/007_roles.sql).
-inline constexpr std::string_view kRoles[] = {"anneal", "measurement", "reference"};
-/// Throws UsageError unless `role` is one of kRoles.
-void require_role(std::string_view option, std::string_view role);
-
 /// `netan summary`.
 struct SummaryOptions {
   std::string db = "results.db";
@@ -60,7 +55,7 @@ struct SummaryOptions {
   bool csv = false;                      ///< CSV instead of a table
   bool json = false;                     ///< a JSON array instead of a table
   std::optional<std::string> sweep;      ///< only the states of this sweep
-  std::optional<std::string> role;       ///< only the states of this role (kRoles)
+  std::optional<std::string> role;       ///< only the states of this role (store::kRoles)
 
   boost::program_options::options_description options();
   void validate() const;
@@ -128,7 +123,7 @@ struct TransientOptions {
 struct LabelOptions {
   RunRecordOptions record;            ///< --discard optional; --run in the order of the chain
   std::string sweep;                  ///< required, not empty
-  std::string role;                   ///< required, one of kRoles
+  std::string role;                   ///< required, one of store::kRoles
   std::optional<std::int64_t> stage;  ///< the first run's stage: given exactly for an anneal
   bool replace = false;               ///< unlisted runs of this sweep and role lose the label
 

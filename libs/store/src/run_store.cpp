@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <ctime>
@@ -152,11 +153,21 @@ void RunStore::set_transient(std::int64_t run_id, std::int64_t discard) {
   st.run();
 }
 
+bool is_role(std::string_view role) {
+  return std::find(std::begin(kRoles), std::end(kRoles), role) != std::end(kRoles);
+}
+
+void require_role(std::string_view what, std::string_view role) {
+  if (is_role(role)) return;
+  std::string roles;
+  for (const std::string_view r : kRoles) roles += (roles.empty() ? "" : ", ") + std::string(r);
+  usage_error("{} {}: must be one of {}", what, gn::quoted(role), roles);
+}
+
 namespace {
 
 void check_sweep_role(const std::string& sweep, const std::string& role) {
-  if (role != "anneal" && role != "measurement" && role != "reference")
-    usage_error("role '{}': must be anneal, measurement or reference", role);
+  require_role("role", role);
   if (sweep.empty()) usage_error("the sweep name must not be empty");
 }
 

@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gn/store/database.hpp"
@@ -30,6 +31,16 @@ struct RunRecord {
   std::string host;
   std::int64_t pid = 0;
 };
+
+/// The roles a run can have in its sweep: the values that sweep_runs.role takes. The schema's
+/// CHECK on that column (schemas/007_roles.sql) lists the same three; tests/store/run_store_test
+/// holds the two to each other, so a fourth role is added in both or the tests fail.
+inline constexpr std::string_view kRoles[] = {"anneal", "measurement", "reference"};
+/// Whether `role` is one of kRoles.
+[[nodiscard]] bool is_role(std::string_view role);
+/// Throws UsageError "WHAT 'ROLE': must be one of anneal, measurement, reference" unless `role`
+/// is one of kRoles (`what` names where it came from, e.g. "--role").
+void require_role(std::string_view what, std::string_view role);
 
 /// Reads and writes the runs and run_params tables.
 class RunStore {
@@ -61,7 +72,7 @@ class RunStore {
   void set_transient(std::int64_t run_id, std::int64_t discard);
   /// Records the sweep of a run and its role in it ('anneal' with its stage >= 1, 'measurement'
   /// or 'reference' without one; sweep_runs, schemas/007_roles.sql), replacing an earlier sweep,
-  /// role and stage and keeping its transient. Throws UsageError for a role outside those three,
+  /// role and stage and keeping its transient. Throws UsageError for a role outside kRoles,
   /// an empty sweep, or a stage given (or missing) against the role.
   void set_label(std::int64_t run_id, const std::string& sweep, const std::string& role,
                  std::optional<std::int64_t> stage);
