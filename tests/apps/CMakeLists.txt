@@ -15,14 +15,18 @@ gn_add_test(compress_cli_test SOURCES compress_cli_test.cpp LIBS gn::store fmt::
 target_compile_definitions(compress_cli_test PRIVATE GN_COMPRESS="$<TARGET_FILE:compress>"
   GN_NETAN="$<TARGET_FILE:netan>")
 add_dependencies(compress_cli_test compress netan)
-# The hardening classes (issue 15): bad numbers, strict parsing, when a database is written,
-# read-only archives, concurrent writers. About a thousand cases sharing fixture databases: one
-# process (a process per case would rebuild the fixtures each time, ~0.4 s of CPU per case).
-gn_add_test(hardening_cli_test ONE_PROCESS SOURCES bad_numbers_cli_test.cpp
-  database_rule_cli_test.cpp concurrency_cli_test.cpp LIBS gn::store fmt::fmt)
-target_compile_definitions(hardening_cli_test PRIVATE GN_TAPSIM="$<TARGET_FILE:tapsim>"
-  GN_COMPRESS="$<TARGET_FILE:compress>" GN_NETAN="$<TARGET_FILE:netan>")
-add_dependencies(hardening_cli_test tapsim compress netan)
+# The hardening classes (issue 15): bad numbers and strict parsing; when a database is written,
+# read-only archives and concurrent writers. About a thousand cases sharing fixture databases: a
+# process per file, not per case (that would rebuild the fixtures each time, ~0.4 s of CPU per
+# case); two processes, which share no fixture, so that CTest runs them side by side.
+set(bad_numbers_cli_test_SOURCES bad_numbers_cli_test.cpp)
+set(database_cli_test_SOURCES database_rule_cli_test.cpp concurrency_cli_test.cpp)
+foreach(name bad_numbers_cli_test database_cli_test)
+  gn_add_test(${name} ONE_PROCESS SOURCES ${${name}_SOURCES} LIBS gn::store fmt::fmt)
+  target_compile_definitions(${name} PRIVATE GN_TAPSIM="$<TARGET_FILE:tapsim>"
+    GN_COMPRESS="$<TARGET_FILE:compress>" GN_NETAN="$<TARGET_FILE:netan>")
+  add_dependencies(${name} tapsim compress netan)
+endforeach()
 gn_add_test(netan_import_test SOURCES netan_import_test.cpp LIBS gn::store gn::network)
 target_compile_definitions(netan_import_test PRIVATE GN_TAPSIM="$<TARGET_FILE:tapsim>"
   GN_COMPRESS="$<TARGET_FILE:compress>" GN_NETAN="$<TARGET_FILE:netan>")
