@@ -26,12 +26,15 @@ import statistics
 import sys
 
 
-def packing_order(grains, cutoff):
-    """(mean psi6, crystalline share) over the grains of the phi slab; grains: (x, y, r)."""
-    top = max(y + r for _, y, r in grains)
-    area = [math.pi * r * r for _, _, r in grains]
+def packing_order(grains, cutoff, column_height):
+    """(mean psi6, crystalline share) over the grains of the phi slab; grains: (x, y, r).
+
+    The slab is tapsim's (gn::dem::slab_packing_fraction): column_height / 2 high, centred on
+    the centre of mass. The column height is the one tapsim stored with the packing; the centre
+    of mass is weighted by area, which is tapsim's mass (proportional to r^2)."""
+    area = [r * r for _, _, r in grains]
     y_cm = sum(a * y for a, (_, y, _) in zip(area, grains)) / sum(area)
-    lo, hi = y_cm - top / 4.0, y_cm + top / 4.0
+    lo, hi = y_cm - column_height / 4.0, y_cm + column_height / 4.0
     cell = cutoff * 2.0 * max(r for _, _, r in grains)
     cells = {}
     for k, (x, y, _) in enumerate(grains):
@@ -91,15 +94,16 @@ def main():
     print("run  gamma  packings  mean_psi6 +-ci     crystalline +-ci   phi +-ci")
     for run in runs:
         rows = db.execute(
-            "SELECT snapshot_id, gamma, phi FROM snapshots WHERE run_id = ? AND seq BETWEEN ? AND ?"
+            "SELECT snapshot_id, gamma, phi, column_height FROM snapshots"
+            " WHERE run_id = ? AND seq BETWEEN ? AND ?"
             " AND (seq - ?) % ? = 0 ORDER BY seq", (run, a.first, last, a.first, a.every)).fetchall()
         if not rows:
             sys.exit(f"hexatic-order: run {run} has no snapshot in the seq range sampled")
         psi, crystal, phi = [], [], []
-        for snapshot, _, p in rows:
+        for snapshot, _, p, height in rows:
             grains = db.execute("SELECT x, y, r FROM particles WHERE snapshot_id = ?",
                                 (snapshot,)).fetchall()
-            o, c = packing_order(grains, a.cutoff)
+            o, c = packing_order(grains, a.cutoff, height)
             psi.append(o)
             crystal.append(c)
             phi.append(p)

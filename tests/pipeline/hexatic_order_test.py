@@ -33,12 +33,16 @@ def square(rows, cols, r=0.5):
     return [(r + 2 * r * c, r + 2 * r * k, r) for k in range(rows) for c in range(cols)]
 
 
+def height(grains):
+    """The column height tapsim stores: the top of the highest grain above the floor at y = 0."""
+    return max(y + r for _, y, r in grains)
+
+
 def slab(grains):
     """The grains packing_order counts (its slab), by the script's own rule restated."""
-    top = max(y + r for _, y, r in grains)
     area = [r * r for _, _, r in grains]
     y_cm = sum(a * y for a, (_, y, _) in zip(area, grains)) / sum(area)
-    return [k for k, (_, y, _) in enumerate(grains) if abs(y - y_cm) <= top / 4.0]
+    return [k for k, (_, y, _) in enumerate(grains) if abs(y - y_cm) <= height(grains) / 4.0]
 
 
 def brute_force(grains, cutoff):
@@ -59,7 +63,7 @@ def brute_force(grains, cutoff):
 class Lattices(unittest.TestCase):
     def test_a_triangular_lattice_has_psi6_one_and_its_inner_grains_are_crystalline(self):
         grains = triangular(12, 10)
-        psi, share = hexatic.packing_order(grains, 1.2)
+        psi, share = hexatic.packing_order(grains, 1.2, height(grains))
         # Every bond angle is a multiple of 60 degrees, so every term is exp(2 pi i k) = 1, up to
         # the round-off of atan2 and exp on lattice coordinates (a few 1e-16).
         self.assertAlmostEqual(psi, 1.0, delta=1e-12)
@@ -69,7 +73,7 @@ class Lattices(unittest.TestCase):
 
     def test_a_square_lattice_has_psi6_zero_inside(self):
         grains = square(12, 10)
-        psi, share = hexatic.packing_order(grains, 1.2)
+        psi, share = hexatic.packing_order(grains, 1.2, height(grains))
         # Inner grains: bonds at 0, 90, 180, 270 degrees, exp(6 i theta) = 1, -1, 1, -1: psi6 0.
         # Side grains: three bonds, |1 - 1 + 1| / 3 or |-1 + 1 - 1| / 3 = 1/3. 2 of 10 per row.
         self.assertAlmostEqual(psi, (8 * 0.0 + 2 * (1 / 3)) / 10, delta=1e-12)
@@ -84,7 +88,7 @@ class Lattices(unittest.TestCase):
             if all((x - a) ** 2 + (y - b) ** 2 >= (r + c) ** 2 for a, b, c in grains):
                 grains.append((x, y, r))
         for cutoff in (1.05, 1.2, 1.5):
-            got = hexatic.packing_order(grains, cutoff)
+            got = hexatic.packing_order(grains, cutoff, height(grains))
             want = brute_force(grains, cutoff)
             self.assertAlmostEqual(got[0], want[0], delta=1e-12, msg=cutoff)
             self.assertAlmostEqual(got[1], want[1], delta=1e-12, msg=cutoff)
@@ -106,8 +110,9 @@ class Script(unittest.TestCase):
             for seq in range(4):
                 cur = con.execute(
                     "INSERT INTO snapshots (run_id, seq, gamma, phi, sim_time, steps, relax_time,"
-                    " n_particles, n_contacts, n_rattlers, flags, box_width)"
-                    " VALUES (1, ?, 2, 0.9, 0, 0, 0, ?, 0, 0, 0, 10)", (seq, len(lattice)))
+                    " n_particles, n_contacts, n_rattlers, flags, box_width, column_height)"
+                    " VALUES (1, ?, 2, 0.9, 0, 0, 0, ?, 0, 0, 0, 10, ?)",
+                    (seq, len(lattice), height(lattice)))
                 con.executemany(
                     "INSERT INTO particles VALUES (?, ?, ?, ?, ?, 0, 0, 0, 0, 0, 0, 0)",
                     [(cur.lastrowid, k, x, y, r) for k, (x, y, r) in enumerate(lattice)])
