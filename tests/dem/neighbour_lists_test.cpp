@@ -5,13 +5,16 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <random>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include "gn/dem/deposit.hpp"
 #include "gn/dem/equilibrium.hpp"
 #include "gn/dem/tap_protocol.hpp"
 #include "gn/dem/world.hpp"
+#include "integrator.hpp"
 #include "sanitized.hpp"
 #include "test_support.hpp"
 
@@ -165,6 +168,42 @@ TEST(NeighbourLists, WhichPairsTheyHoldChangesNoTrajectory) {
   // The constructor's build and the one restore_springs asks for: it held every pair after.
   EXPECT_EQ(all_pairs.rebuilds(), 2u);
   EXPECT_GT(lists.rebuilds() - rebuilds0, 1000u);  // the other one did rebuild, many times
+}
+
+// lists_hold centres the common displacement on the range of the displacements, which the AVX2
+// loop takes four grains at a time: it must find the scalar loop's range (vector min and max
+// differ from std::min and std::max only for NaNs and signed zeros), for any count of grains,
+// wherever the extremes are (every lane, the scalar tail, the first grain).
+TEST(NeighbourLists, Avx2DisplacementRangeIsTheScalarOne) {
+  if (!detail::cpu_has_avx2()) GTEST_SKIP() << "this CPU has no AVX2";
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> position(0.0, 40.0), step(-0.07, 0.07);
+  int checked = 0;
+  for (std::size_t n = 1; n <= 41; ++n) {
+    for (int trial = 0; trial < 50; ++trial) {
+      std::vector<double> x(n), y(n), xr(n), yr(n);
+      for (std::size_t k = 0; k < n; ++k) {
+        xr[k] = position(rng);
+        yr[k] = position(rng);
+        x[k] = xr[k] + step(rng);
+        y[k] = yr[k] + step(rng);
+      }
+      // One grain far out on each side, at positions that cycle through lanes and tail.
+      const std::size_t far = static_cast<std::size_t>(trial) % n;
+      x[far] = xr[far] + 0.5;
+      y[(far + 1) % n] = yr[(far + 1) % n] - 0.5;
+      const detail::DisplacementRange s =
+          detail::scalar_displacement_range(n, x.data(), y.data(), xr.data(), yr.data());
+      const detail::DisplacementRange v =
+          detail::avx2_displacement_range(n, x.data(), y.data(), xr.data(), yr.data());
+      EXPECT_EQ(v.lo_x, s.lo_x) << "n " << n;
+      EXPECT_EQ(v.hi_x, s.hi_x) << "n " << n;
+      EXPECT_EQ(v.lo_y, s.lo_y) << "n " << n;
+      EXPECT_EQ(v.hi_y, s.hi_y) << "n " << n;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 41 * 50);
 }
 
 }  // namespace

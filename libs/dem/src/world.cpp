@@ -72,7 +72,7 @@ void World::rebuild_pairs() {
 // skins between rebuilds; following u, the lists last until the grains move apart or near a
 // wall. Which non-touching pairs the list holds does not change any force (only touching pairs
 // contribute, in (i, j) order), so this changes when the lists are rebuilt, never a trajectory.
-bool World::lists_hold(bool moved_far) {
+GN_DEM_AVX2_CLONES bool World::lists_hold(bool moved_far) {
   const double h = 0.5 * config_.skin;
   const auto walls_hold = [this, h] {
     const double box_moved = box_.y - box_ref_y_;
@@ -85,21 +85,12 @@ bool World::lists_hold(bool moved_far) {
   // every grain is within h of it and the walls hold with it.
   const Particles& p = p_;
   const std::size_t n = p.size();
-  double lo_x = 0.0, hi_x = 0.0, lo_y = 0.0, hi_y = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double dx = p.x[k] - x_ref_[k], dy = p.y[k] - y_ref_[k];
-    lo_x = k == 0 ? dx : std::min(lo_x, dx);
-    hi_x = k == 0 ? dx : std::max(hi_x, dx);
-    lo_y = k == 0 ? dy : std::min(lo_y, dy);
-    hi_y = k == 0 ? dy : std::max(hi_y, dy);
-  }
-  const double ux = 0.5 * (lo_x + hi_x), uy = 0.5 * (lo_y + hi_y);
-  std::int64_t far = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double ex = (p.x[k] - x_ref_[k]) - ux, ey = (p.y[k] - y_ref_[k]) - uy;
-    far += ex * ex + ey * ey > h * h ? 1 : 0;
-  }
-  if (far > 0) return false;
+  if (n == 0) return walls_hold();
+  const detail::DisplacementRange r =
+      detail::displacement_range(n, p.x.data(), p.y.data(), x_ref_.data(), y_ref_.data());
+  const double ux = 0.5 * (r.lo_x + r.hi_x), uy = 0.5 * (r.lo_y + r.hi_y);
+  if (detail::any_beyond(n, p.x.data(), p.y.data(), x_ref_.data(), y_ref_.data(), h * h, ux, uy))
+    return false;
   shift_x_ = ux;
   shift_y_ = uy;
   return walls_hold();
