@@ -122,6 +122,8 @@ struct PairKinematics4 {
   __m256d vn, vt;    ///< relative normal and tangential velocity
   __m256d ri, rj;    ///< radii
   __m256d touching;  ///< all ones where the pair touches
+  int touch_mask;    ///< bit l set where lane l touches; where 0, the fields above but
+                     ///< touching are not computed (the group adds nothing)
 };
 
 /// The constants of the contact law and the step, as vectors.
@@ -160,6 +162,10 @@ GN_DEM_AVX2 inline PairKinematics4 pair_kinematics(const double* __restrict kin,
   const __m256d d2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
   const __m256d touch = _mm256_cmp_pd(d2, _mm256_mul_pd(reach, reach), _CMP_NGE_UQ);
   const __m256d zero = _mm256_setzero_pd();
+  const int touch_mask = _mm256_movemask_pd(touch);
+  // Four pairs apart (common: more than half the tracked pairs are within the skin but not
+  // touching, and the list holds a grain's pairs together): nothing more to compute.
+  if (touch_mask == 0) return {zero, zero, zero, zero, zero, zero, zero, zero, 0};
   coincident = _mm256_or_pd(coincident, _mm256_and_pd(touch, _mm256_cmp_pd(d2, zero, _CMP_EQ_OQ)));
   const __m256d d = _mm256_sqrt_pd(d2);
   const __m256d inv_d = _mm256_div_pd(_mm256_set1_pd(1.0), d);
@@ -175,7 +181,8 @@ GN_DEM_AVX2 inline PairKinematics4 pair_kinematics(const double* __restrict kin,
           vt,
           ri,
           rj,
-          touch};
+          touch,
+          touch_mask};
 }
 
 /// The contact law for pairs k .. k + 3 (ContactLaw::evaluate, line by line, and the rest of
@@ -184,6 +191,13 @@ GN_DEM_AVX2 inline void pair_contacts(const PairKinematics4& c, const ContactLaw
                                       PairList& pairs, std::size_t k, double* __restrict force,
                                       const std::uint32_t* pi, const std::uint32_t* pj) {
   const __m256d zero = _mm256_setzero_pd();
+  if (c.touch_mask == 0) {  // four pairs apart: zero records (the scalar loop's reset), no force
+    _mm256_storeu_pd(&pairs.xi[k], zero);
+    _mm256_storeu_pd(&pairs.fn[k], zero);
+    _mm256_storeu_pd(&pairs.ft[k], zero);
+    std::memset(&pairs.touching[k], 0, 4);
+    return;
+  }
   const __m256d sign = _mm256_set1_pd(-0.0);  // the sign bit alone; also the additive identity
   __m256d fn = _mm256_sub_pd(_mm256_mul_pd(law.kn, c.overlap), _mm256_mul_pd(law.gamma_n, c.vn));
   fn = _mm256_blendv_pd(fn, zero, _mm256_cmp_pd(fn, zero, _CMP_LT_OQ));
