@@ -39,8 +39,14 @@ struct CellBins {
   }
 };
 
-/// The pairs i < j within reach found by scanning, for each i, the cells that
-/// `neighbour_cells(cx, cy, out)` lists (each at most once), sorted by (i, j).
+/// A run of consecutive cells [first, last] of a row: their members are one contiguous range
+/// of CellBins::members.
+struct CellRun {
+  std::size_t first, last;
+};
+
+/// The pairs i < j within reach found by scanning, for each i, the runs of cells that
+/// `neighbour_cells(cx, cy, out)` lists (each cell at most once), sorted by (i, j).
 template <typename NeighbourCells, typename Separation>
 std::vector<IndexPair> pairs_in_bins(const Particles& p, double skin, const CellBins& bins,
                                      const NeighbourCells& neighbour_cells,
@@ -48,20 +54,27 @@ std::vector<IndexPair> pairs_in_bins(const Particles& p, double skin, const Cell
   const auto n = static_cast<std::uint32_t>(p.size());
   std::vector<IndexPair> pairs;
   pairs.reserve(4 * static_cast<std::size_t>(n));
-  std::vector<std::uint32_t> partners;
-  std::size_t cells[9];
+  // Every candidate is written and kept only if it is a partner (j > i, within reach): no
+  // branch on the two tests, which come out either way about as often as not and cost more
+  // mispredicted than the tests themselves. A grain has fewer than n candidates.
+  std::vector<std::uint32_t> partners(n);
+  std::uint32_t* const partner = partners.data();
+  CellRun runs[9];
   for (std::uint32_t i = 0; i < n; ++i) {
-    partners.clear();
+    std::size_t found = 0;
     const auto home = static_cast<int>(bins.cell_of[i]);
-    const int count = neighbour_cells(home % bins.nx, home / bins.nx, cells);
+    const int count = neighbour_cells(home % bins.nx, home / bins.nx, runs);
     for (int q = 0; q < count; ++q) {
-      for (std::uint32_t m = bins.start[cells[q]]; m < bins.start[cells[q] + 1]; ++m) {
+      const std::uint32_t end = bins.start[runs[q].last + 1];
+      for (std::uint32_t m = bins.start[runs[q].first]; m < end; ++m) {
         const std::uint32_t j = bins.members[m];
-        if (j > i && within(p, i, j, skin, separation)) partners.push_back(j);
+        partner[found] = j;
+        found += static_cast<std::size_t>(j > i) &
+                 static_cast<std::size_t>(within(p, i, j, skin, separation));
       }
     }
-    std::sort(partners.begin(), partners.end());
-    for (const auto j : partners) pairs.emplace_back(i, j);
+    std::sort(partner, partner + found);
+    for (std::size_t k = 0; k < found; ++k) pairs.emplace_back(i, partner[k]);
   }
   return pairs;
 }
@@ -103,12 +116,13 @@ std::vector<IndexPair> cell_list_pairs(const Particles& p, double skin) {
     cell_of[k] = static_cast<std::uint32_t>(cy * nx + cx);
   }
   const CellBins bins(nx, ny, std::move(cell_of));
-  // The 3x3 block around the home cell, clipped at the edges of the grid.
-  const auto neighbours = [nx, ny](int cx, int cy, std::size_t* out) {
+  // The 3x3 block around the home cell, clipped at the edges of the grid: one run per row.
+  const auto neighbours = [nx, ny](int cx, int cy, CellRun* out) {
     int count = 0;
+    const int gx0 = std::max(0, cx - 1), gx1 = std::min(nx - 1, cx + 1);
     for (int gy = std::max(0, cy - 1); gy <= std::min(ny - 1, cy + 1); ++gy)
-      for (int gx = std::max(0, cx - 1); gx <= std::min(nx - 1, cx + 1); ++gx)
-        out[count++] = static_cast<std::size_t>(gy * nx + gx);
+      out[count++] = {static_cast<std::size_t>(gy * nx + gx0),
+                      static_cast<std::size_t>(gy * nx + gx1)};
     return count;
   };
   return pairs_in_bins(p, skin, bins, neighbours, detail::PlainSeparation{});
@@ -138,11 +152,20 @@ std::vector<IndexPair> periodic_cell_list_pairs(const Particles& p, double side,
   }
   const CellBins bins(nc, nc, std::move(cell_of));
   // The 3x3 block around the home cell, wrapped around the edges (9 distinct cells: nc >= 4).
-  const auto neighbours = [nc](int cx, int cy, std::size_t* out) {
+  const auto neighbours = [nc](int cx, int cy, CellRun* out) {
     int count = 0;
-    for (int oy = -1; oy <= 1; ++oy)
-      for (int ox = -1; ox <= 1; ++ox)
-        out[count++] = static_cast<std::size_t>(((cy + oy + nc) % nc) * nc + (cx + ox + nc) % nc);
+    for (int oy = -1; oy <= 1; ++oy) {
+      const auto row = static_cast<std::size_t>(((cy + oy + nc) % nc) * nc);
+      if (cx >= 1 && cx + 1 < nc) {  // the three cells of the row are consecutive: one run
+        out[count++] = {row + static_cast<std::size_t>(cx - 1),
+                        row + static_cast<std::size_t>(cx + 1)};
+        continue;
+      }
+      for (int ox = -1; ox <= 1; ++ox) {
+        const std::size_t c = row + static_cast<std::size_t>((cx + ox + nc) % nc);
+        out[count++] = {c, c};
+      }
+    }
     return count;
   };
   return pairs_in_bins(p, skin, bins, neighbours, image);
