@@ -268,7 +268,9 @@ GN_DEM_AVX2 inline void pair_contacts(const PairKinematics4& c, const ContactLaw
 ///   and subtracts +0.0, which leave every double (signed zeros included) unchanged: the same
 ///   as the scalar loop's skip, branch-free.
 /// * A pair that is not touching gets zeros, as the scalar loop's reset does; one that was not
-///   touching already held zeros (PairList's invariant).
+///   touching already held zeros (PairList's invariant). A group of four in which no pair
+///   touches stops after the distance test: zeros for its records and nothing added to any
+///   grain, which is what the scalar loop does with each of the four.
 /// (Only a NaN, i.e. a simulation already broken, may come out with another payload: the
 /// compiler may order the operands of a scalar add either way.) tests/dem/pair_forces_test.cpp
 /// compares the two kernels bit for bit on tapped and compressed packings.
