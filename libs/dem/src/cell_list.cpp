@@ -56,7 +56,8 @@ std::vector<IndexPair> pairs_in_bins(const Particles& p, double skin, const Cell
   pairs.reserve(4 * static_cast<std::size_t>(n));
   // Every candidate is written and kept only if it is a partner (j > i, within reach): no
   // branch on the two tests, which come out either way about as often as not and cost more
-  // mispredicted than the tests themselves. A grain has fewer than n candidates.
+  // mispredicted than the tests themselves. A grain has at most n candidates (itself included:
+  // each cell is scanned once), so a write never passes partner[n - 1].
   std::vector<std::uint32_t> partners(n);
   std::uint32_t* const partner = partners.data();
   CellRun runs[9];
