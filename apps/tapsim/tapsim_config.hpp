@@ -63,7 +63,7 @@ void visit_run_params(Config& c, Visitor&& v) {
   v("mu", c.world.contact.mu, "friction coefficient");
   v("dt", c.world.dt, "time step [sqrt(d/g)]");
   v("gravity", c.world.gravity, "gravity [g]");
-  v("skin", c.world.skin, "neighbour-list skin [d]");
+  v("skin", c.world.skin, "neighbour-list skin, the widest [d]");
   v("check-every", c.equilibrium.check_every, "equilibrium check interval [steps]");
   v("stable-steps", c.equilibrium.stable_steps, "contacts unchanged for this many steps");
   v("v-tol", c.equilibrium.v_tol, "largest speed of a load-bearing grain at equilibrium");

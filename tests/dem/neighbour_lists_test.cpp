@@ -79,7 +79,7 @@ TEST(NeighbourLists, FollowABedThrownAsAWhole) {
     if (HasFatalFailure()) return;
   }
   const double plain_at_least = path / (0.5 * world.config().skin);  // 380 here
-  // Measured: 313 rebuilds (the real 512-grain bed in its 13.39 d box, thrown by a Gamma = 30
+  // Measured: 315 rebuilds (the real 512-grain bed in its 13.39 d box, thrown by a Gamma = 30
   // tap, gains more: 40.8 -> 21.7 rebuilds per 1000 steps, docs/studies/tap-time.md).
   EXPECT_LT(static_cast<double>(world.rebuilds() - rebuilds0), plain_at_least);
   for (int s = 0; s < 50000; ++s) {  // the landing
@@ -141,6 +141,9 @@ TEST(NeighbourLists, WhichPairsTheyHoldChangesNoTrajectory) {
   // touching pairs exert forces, in (i, j) order, so the pairs tracked beyond them must change
   // nothing: the two runs bit-identical through the motion and 3*10^5 steps of flight and
   // landing (~3 s for the all-pairs run). This is what makes the skin a cost, not physics.
+  // The default run's lists change their skin on the way (widest while the grains rain down,
+  // a quarter of it in the bed at rest before the tap and after the landing), so this also
+  // shows that the skin World picks changes nothing.
   GN_SKIP_UNDER_SANITIZERS("HoldEveryContactThroughAHardTap, the same tap with the lists rebuilt");
   World lists = settled_bed();
   WorldConfig wide = lists.config();
@@ -154,17 +157,22 @@ TEST(NeighbourLists, WhichPairsTheyHoldChangesNoTrajectory) {
   const double a = tap.amplitude(wide.gravity), w = 2.0 * std::numbers::pi * tap.nu;
   const double dt = wide.dt;
   const std::uint64_t rebuilds0 = lists.rebuilds();
+  std::set<double> skins{lists.skin()};
   for (int k = 1; static_cast<double>(k) * dt < 0.5 / tap.nu; ++k) {
     const double t = static_cast<double>(k) * dt;
     const BoxState box{a * std::sin(w * t), a * w * std::cos(w * t)};
     lists.step(box);
     all_pairs.step(box);
+    skins.insert(lists.skin());
   }
   for (int s = 0; s < 300000; ++s) {
     lists.step(BoxState{});
     all_pairs.step(BoxState{});
+    skins.insert(lists.skin());
   }
   test::expect_bit_identical(lists, all_pairs);
+  const double widest = lists.config().skin;
+  EXPECT_EQ(skins, (std::set<double>{0.25 * widest, 0.5 * widest, widest}));
   // The constructor's build and the one restore_springs asks for: it held every pair after.
   EXPECT_EQ(all_pairs.rebuilds(), 2u);
   EXPECT_GT(lists.rebuilds() - rebuilds0, 1000u);  // the other one did rebuild, many times

@@ -19,7 +19,9 @@ struct WorldConfig {
   double dt = 1.0e-4;     ///< time step [sqrt(d/g)]
   double gravity = 1.0;   ///< acceleration of gravity along -y [g]
   double width = 13.39;   ///< inner width of the box: walls at x = 0 and x = width [d]
-  double skin = 0.1;      ///< Verlet-list skin: pairs closer than R_i + R_j + skin are tracked [d]
+  /// Widest Verlet-list skin: pairs closer than R_i + R_j + skin are tracked [d]. While lists
+  /// last long (a bed at rest) they are built with a narrower one, down to skin / 4.
+  double skin = 0.1;
 };
 
 /// Partner codes of wall contacts (the j of a ContactRecord).
@@ -98,6 +100,8 @@ class World {
   [[nodiscard]] double kinetic_energy() const;
   /// Number of neighbour-list rebuilds so far (diagnostics and benchmarks).
   [[nodiscard]] std::uint64_t rebuilds() const { return rebuilds_; }
+  /// The skin of the lists now (diagnostics and tests): config().skin or a narrower one.
+  [[nodiscard]] double skin() const { return skin_; }
   /// Number of candidate pairs in the neighbour list now (diagnostics and benchmarks).
   [[nodiscard]] std::size_t tracked_pairs() const { return pairs_.size(); }
 
@@ -125,6 +129,8 @@ class World {
   BoxState box_;
   std::uint64_t steps_ = 0;
   std::uint64_t rebuilds_ = 0;
+  double skin_ = 0.0;                 ///< skin of the current lists (0 before the first build)
+  std::uint64_t lists_age_ = 0;       ///< steps since the last rebuild
   PairList pairs_;                    ///< sorted by (i, j)
   std::vector<double> pair_scratch_;  ///< working memory of the pair-force kernel
   std::vector<WallSpring> walls_;     ///< 3 per grain: floor, left, right
@@ -134,10 +140,10 @@ class World {
   std::vector<double> x_ref_, y_ref_;  ///< positions at the last rebuild
   double box_ref_y_ = 0.0;             ///< box position at the last rebuild
   /// Displacement common to every grain since the last rebuild (the bed moving as a whole):
-  /// the lists hold while every grain is within skin/2 of its reference shifted by it.
+  /// the lists hold while every grain is within skin_/2 of its reference shifted by it.
   double shift_x_ = 0.0, shift_y_ = 0.0;
   /// At the last rebuild, the smallest gap (distance to the wall less the radius) of the grains
-  /// that are not candidates of the floor, the left and the right wall (at least skin).
+  /// that are not candidates of the floor, the left and the right wall (at least skin_).
   double floor_gap_ = 0.0, left_gap_ = 0.0, right_gap_ = 0.0;
   /// Per wall (floor, left, right), the grains that may touch it before the next rebuild.
   std::array<std::vector<std::uint32_t>, 3> wall_candidates_;
