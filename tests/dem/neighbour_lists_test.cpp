@@ -142,8 +142,8 @@ TEST(NeighbourLists, WhichPairsTheyHoldChangesNoTrajectory) {
   // nothing: the two runs bit-identical through the motion and 3*10^5 steps of flight and
   // landing (~3 s for the all-pairs run). This is what makes the skin a cost, not physics.
   // The default run's lists change their skin on the way (widest while the grains rain down,
-  // a quarter of it in the bed at rest before the tap and after the landing), so this also
-  // shows that the skin World picks changes nothing.
+  // narrower where they last long), taking all three values, so this also shows that the skin
+  // World picks changes nothing.
   GN_SKIP_UNDER_SANITIZERS("HoldEveryContactThroughAHardTap, the same tap with the lists rebuilt");
   World lists = settled_bed();
   WorldConfig wide = lists.config();

@@ -20,12 +20,12 @@ constexpr int kFloor = 0, kLeft = 1, kRight = 2;
 // much as several steps of a dilute bed); in a bed at rest, where lists last thousands of
 // steps, a narrow one tracks fewer pairs that do not touch (at skin 0.1 d more than half of
 // them), and each costs the force loop a distance test. Measured on one tap of the 512-grain
-// bed: 6-9% less time at Gamma = 1, about 4% at Gamma = 4, none lost at Gamma = 30.
+// bed against the fixed skin: 6.5% less time at Gamma = 1, 2.8% at Gamma = 4, no loss at
+// Gamma = 30 (docs/studies/tap-time.md).
 // Which pairs the lists hold beyond the touching ones changes no force, so the skin changes
 // when the lists are rebuilt, never a trajectory.
 double next_skin(double skin, std::uint64_t lasted, double widest) {
   constexpr std::uint64_t kLong = 1000, kShort = 300;
-  if (skin == 0.0) return widest;  // the first build
   if (lasted >= kLong) return std::max(0.25 * widest, 0.5 * skin);
   if (lasted < kShort) return std::min(widest, 2.0 * skin);
   return skin;
@@ -34,7 +34,11 @@ double next_skin(double skin, std::uint64_t lasted, double widest) {
 }  // namespace
 
 World::World(const WorldConfig& config, Particles particles, BoxState box, bool forces_valid)
-    : config_(config), law_{config.contact}, p_(std::move(particles)), box_(box) {
+    : config_(config),
+      law_{config.contact},
+      p_(std::move(particles)),
+      box_(box),
+      skin_(config.skin) {
   walls_.assign(3 * p_.size(), WallSpring{});
   rebuild_pairs();
   if (!forces_valid) compute_forces();

@@ -129,7 +129,7 @@ class World {
   BoxState box_;
   std::uint64_t steps_ = 0;
   std::uint64_t rebuilds_ = 0;
-  double skin_ = 0.0;                 ///< skin of the current lists (0 before the first build)
+  double skin_;                       ///< skin of the current lists (config().skin for the first)
   std::uint64_t lists_age_ = 0;       ///< steps since the last rebuild
   PairList pairs_;                    ///< sorted by (i, j)
   std::vector<double> pair_scratch_;  ///< working memory of the pair-force kernel
