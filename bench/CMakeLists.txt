@@ -8,8 +8,10 @@ target_include_directories(gn_bench_bed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gn_bench_bed PUBLIC gn::dem PRIVATE gn_determinism gn_warnings gn_sanitizers)
 
 gn_add_executable(gn_bench
-  SOURCES tap_bench.cpp compress_bench.cpp network_bench.cpp
+  SOURCES tap_bench.cpp compress_bench.cpp network_bench.cpp pair_kernel_bench.cpp
   DEPS gn_bench_bed gn::dem gn::network benchmark::benchmark_main)
+# pair_kernel_bench.cpp times the force kernels, which are internal to gn::dem.
+target_include_directories(gn_bench PRIVATE ${PROJECT_SOURCE_DIR}/libs/dem/src)
 
 # Writes the settled bed as a LAMMPS data file (atom_style sphere) for bench/compare-lammps.
 gn_add_executable(make_lammps_bed SOURCES make_lammps_bed.cpp DEPS gn_bench_bed gn::dem)

@@ -14,6 +14,7 @@
 #include "gn/dem/particles.hpp"
 #include "gn/dem/world.hpp"
 #include "pair_forces_avx2.hpp"
+#include "pair_forces_avx512.hpp"
 #include "separation.hpp"
 #include "simd.hpp"
 
@@ -97,17 +98,36 @@ void throw_if_coincident(const PairList& pairs, const Particles& p, const Separa
 enum class PairKernel {
   Scalar,  ///< one pair at a time, any CPU
   Avx2,    ///< four pairs at a time (pair_forces_avx2.hpp), CPUs with AVX2
+  Avx512,  ///< eight pairs at a time (pair_forces_avx512.hpp), CPUs with AVX-512
 };
 
-/// The fastest kernel this CPU runs.
+/// Whether this CPU runs `kernel`.
+inline bool cpu_runs(PairKernel kernel) {
+  switch (kernel) {
+    case PairKernel::Avx2:
+      return cpu_has_avx2();
+    case PairKernel::Avx512:
+      return cpu_has_avx512();
+    case PairKernel::Scalar:
+      break;
+  }
+  return true;
+}
+
+/// The kernel a run uses: AVX-512 on AMD CPUs that have it, else AVX2 where the CPU has it,
+/// else the scalar loop. The eight-wide kernel is 3-5% faster than AVX2 per tap on an AMD Zen 5
+/// (bench/README.md); on Intel CPUs it is not the default, as some of them lower their clock
+/// while running 512-bit instructions, which would cost more than that. All three give the same
+/// bits.
 inline PairKernel best_pair_kernel() {
+  if (cpu_has_avx512() && cpu_is_amd()) return PairKernel::Avx512;
   return cpu_has_avx2() ? PairKernel::Avx2 : PairKernel::Scalar;
 }
 
 /// Adds the contact forces and torques of every touching pair to p.fx, p.fy, p.torque, in the
 /// order of `pairs` (sorted by (i, j): the fixed summation order), advancing the springs and
 /// recording fn, ft; untouching pairs are reset. Throws if two centres coincide. `scratch` is
-/// the AVX2 kernel's working memory, kept by the caller so that it is reused across steps.
+/// the SIMD kernels' working memory, kept by the caller so that it is reused across steps.
 template <typename Separation>
 void add_pair_forces(PairList& pairs, Particles& p, const ContactLaw& law, double dt,
                      const Separation separation, std::vector<double>& scratch,
@@ -115,8 +135,11 @@ void add_pair_forces(PairList& pairs, Particles& p, const ContactLaw& law, doubl
   std::size_t done = 0;
   bool coincident = false;
 #if GN_DEM_HAVE_AVX2
-  if (kernel == PairKernel::Avx2) {
-    GN_ASSERT(cpu_has_avx2());
+  GN_ASSERT(cpu_runs(kernel));
+  if (kernel == PairKernel::Avx512) {
+    coincident = avx512_pair_forces(pairs, p, law, dt, separation, scratch);
+    done = pairs.size() - pairs.size() % 8;
+  } else if (kernel == PairKernel::Avx2) {
     coincident = avx2_pair_forces(pairs, p, law, dt, separation, scratch);
     done = pairs.size() - pairs.size() % 4;
   }

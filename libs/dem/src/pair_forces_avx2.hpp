@@ -59,6 +59,25 @@ GN_DEM_AVX2 inline void store_rows(double* row, std::size_t stride, __m256d a, _
   _mm256_store_pd(row + 3 * stride, d);
 }
 
+/// Copies the forces so far of the grains into their packed records {fx, fy, torque, 0}.
+GN_DEM_AVX2 inline void pack_forces(const Particles& p, PackedGrains g) {
+  const std::size_t n = p.size();
+  std::size_t k = 0;
+  for (; k + 4 <= n; k += 4) {
+    __m256d fx = _mm256_loadu_pd(&p.fx[k]), fy = _mm256_loadu_pd(&p.fy[k]);
+    __m256d tq = _mm256_loadu_pd(&p.torque[k]), pad = _mm256_setzero_pd();
+    transpose4(fx, fy, tq, pad);
+    store_rows(g.force + kForceStride * k, kForceStride, fx, fy, tq, pad);
+  }
+  for (; k < n; ++k) {
+    double* const f = g.force + kForceStride * k;
+    f[0] = p.fx[k];
+    f[1] = p.fy[k];
+    f[2] = p.torque[k];
+    f[3] = 0.0;
+  }
+}
+
 /// Copies the kinematics and the forces so far of the grains into their packed records.
 GN_DEM_AVX2 inline void pack_grains(const Particles& p, PackedGrains g) {
   const std::size_t n = p.size();
@@ -73,10 +92,6 @@ GN_DEM_AVX2 inline void pack_grains(const Particles& p, PackedGrains g) {
     const __m256d wr02 = _mm256_unpacklo_pd(w, r), wr13 = _mm256_unpackhi_pd(w, r);
     _mm256_storeu2_m128d(kin + 2 * kKinStride + 4, kin + 4, wr02);
     _mm256_storeu2_m128d(kin + 3 * kKinStride + 4, kin + kKinStride + 4, wr13);
-    __m256d fx = _mm256_loadu_pd(&p.fx[k]), fy = _mm256_loadu_pd(&p.fy[k]);
-    __m256d tq = _mm256_loadu_pd(&p.torque[k]), pad = _mm256_setzero_pd();
-    transpose4(fx, fy, tq, pad);
-    store_rows(g.force + kForceStride * k, kForceStride, fx, fy, tq, pad);
   }
   for (; k < n; ++k) {
     double* const kin = g.kin + kKinStride * k;
@@ -86,12 +101,8 @@ GN_DEM_AVX2 inline void pack_grains(const Particles& p, PackedGrains g) {
     kin[3] = p.vy[k];
     kin[4] = p.omega[k];
     kin[5] = p.r[k];
-    double* const f = g.force + kForceStride * k;
-    f[0] = p.fx[k];
-    f[1] = p.fy[k];
-    f[2] = p.torque[k];
-    f[3] = 0.0;
   }
+  pack_forces(p, g);
 }
 
 /// Copies the packed forces back into p.fx, p.fy, p.torque.
