@@ -115,10 +115,10 @@ inline bool cpu_runs(PairKernel kernel) {
 }
 
 /// The kernel a run uses: AVX-512 on AMD CPUs that have it, else AVX2 where the CPU has it,
-/// else the scalar loop. The eight-wide kernel is 3-5% faster than AVX2 per tap on an AMD Zen 5
-/// (bench/README.md); on Intel CPUs it is not the default, as some of them lower their clock
-/// while running 512-bit instructions, which would cost more than that. All three give the same
-/// bits.
+/// else the scalar loop. The eight-wide kernel makes a tap 6-9% faster than AVX2 on an AMD Zen 5
+/// (docs/studies/tap-time.md); on Intel CPUs it is not the default, as some of them lower their
+/// clock while running 512-bit instructions, which would cost about as much. All three give the
+/// same bits.
 inline PairKernel best_pair_kernel() {
   if (cpu_has_avx512() && cpu_is_amd()) return PairKernel::Avx512;
   return cpu_has_avx2() ? PairKernel::Avx2 : PairKernel::Scalar;

@@ -19,42 +19,39 @@
 
 namespace gn::dem::detail {
 
-// Shuffles, square roots and extracts are written in their zero-masked forms with every lane
-// kept: the same instructions as the plain forms, whose "undefined" pass-through operand GCC 12
-// warns about (maybe-uninitialized).
+// Shuffles, inserts, extracts and square roots are written in their zero-masked forms with every
+// lane kept: the same instructions as the plain forms, whose "undefined" pass-through operand GCC
+// 12 warns about (maybe-uninitialized).
 inline constexpr __mmask8 kAllLanes = 0xff;
 
-/// The 128-bit pairs {a.q0, a.q2, b.q0, b.q2} (even) and {a.q1, a.q3, b.q1, b.q3} (odd).
-GN_DEM_AVX512 inline __m512d even_pairs(__m512d a, __m512d b) {
-  return _mm512_maskz_shuffle_f64x2(kAllLanes, a, b, _MM_SHUFFLE(2, 0, 2, 0));
-}
-GN_DEM_AVX512 inline __m512d odd_pairs(__m512d a, __m512d b) {
-  return _mm512_maskz_shuffle_f64x2(kAllLanes, a, b, _MM_SHUFFLE(3, 1, 3, 1));
-}
-
-/// Transposes the 8x8 matrix whose rows are m[0] .. m[7]: 8 in-lane unpacks, then two rounds of
-/// 8 moves of 128-bit pairs.
+/// Transposes the 8x8 matrix whose rows are m[0] .. m[7] in three rounds of 8 instructions:
+/// in-lane unpacks, permutes within 256-bit halves merged by masks, then the halves joined.
+/// (Moving 128-bit pairs between vectors with vshuff64x2 in both of the last two rounds instead
+/// made the kernel 7% slower on this machine's AMD Zen 5: BM_PairForces512/2, 3.84 against
+/// 3.58 us.)
 GN_DEM_AVX512 inline void transpose8(__m512d m[8]) {
   __m512d t[8];
   for (int k = 0; k < 8; k += 2) {  // t[k]: columns 0 2 4 6 of rows k, k + 1; t[k + 1]: 1 3 5 7
     t[k] = _mm512_maskz_unpacklo_pd(kAllLanes, m[k], m[k + 1]);
     t[k + 1] = _mm512_maskz_unpackhi_pd(kAllLanes, m[k], m[k + 1]);
   }
+  // u[k]: per 256-bit half, the first 128 bits of t[k] then those of t[k + 2]; u[k + 1]: the
+  // second 128 bits of each (the other's halves swapped into place by a merging permute).
+  constexpr int kSwapPairs = _MM_SHUFFLE(1, 0, 3, 2);
   __m512d u[8];
-  for (int k = 0; k < 8; k += 4) {              // rows k .. k + 3
-    u[k] = even_pairs(t[k], t[k + 2]);          // columns 0, 4
-    u[k + 1] = odd_pairs(t[k], t[k + 2]);       // columns 2, 6
-    u[k + 2] = even_pairs(t[k + 1], t[k + 3]);  // columns 1, 5
-    u[k + 3] = odd_pairs(t[k + 1], t[k + 3]);   // columns 3, 7
+  for (int k = 0; k < 8; k += 4) {                                             // rows k .. k + 3
+    u[k] = _mm512_mask_permutex_pd(t[k], 0xcc, t[k + 2], kSwapPairs);          // columns 0 | 4
+    u[k + 1] = _mm512_mask_permutex_pd(t[k + 2], 0x33, t[k], kSwapPairs);      // columns 2 | 6
+    u[k + 2] = _mm512_mask_permutex_pd(t[k + 1], 0xcc, t[k + 3], kSwapPairs);  // columns 1 | 5
+    u[k + 3] = _mm512_mask_permutex_pd(t[k + 3], 0x33, t[k + 1], kSwapPairs);  // columns 3 | 7
   }
-  m[0] = even_pairs(u[0], u[4]);
-  m[4] = odd_pairs(u[0], u[4]);
-  m[2] = even_pairs(u[1], u[5]);
-  m[6] = odd_pairs(u[1], u[5]);
-  m[1] = even_pairs(u[2], u[6]);
-  m[5] = odd_pairs(u[2], u[6]);
-  m[3] = even_pairs(u[3], u[7]);
-  m[7] = odd_pairs(u[3], u[7]);
+  const int column[4] = {0, 2, 1, 3};  // u[c] holds columns column[c] and column[c] + 4
+  for (int c = 0; c < 4; ++c) {
+    const __m512d lo = u[c], hi = u[c + 4];
+    m[column[c]] =
+        _mm512_maskz_insertf64x4(kAllLanes, lo, _mm512_maskz_extractf64x4_pd(0xf, hi, 0), 1);
+    m[column[c] + 4] = _mm512_maskz_shuffle_f64x2(kAllLanes, lo, hi, _MM_SHUFFLE(3, 2, 3, 2));
+  }
 }
 
 /// Copies the grains into the packed records of this kernel: kinematics
