@@ -1,8 +1,8 @@
 // Speed of the grain-grain force loop alone (libs/dem/src/pair_forces.hpp), per kernel:
 //
 //   BM_PairForces512/K  one force evaluation of the settled 512-grain bed's tracked pairs (the
-//                       pairs within the widest skin, with the bed's springs), K = 0 scalar,
-//                       1 AVX2, 2 AVX-512; skipped where the CPU lacks the kernel.
+//                       pairs within the skin of its lists now, with the bed's springs), K = 0
+//                       scalar, 1 AVX2, 2 AVX-512; skipped where the CPU lacks the kernel.
 //
 // ns_per_pair is the time of one evaluation over the number of tracked pairs. The grains do not
 // move between iterations, so every iteration finds the same touching pairs and does the same
@@ -33,12 +33,8 @@ void BM_PairForces512(benchmark::State& state) {
   }
   const dem::World& bed = gn::bench::settled_bed();
   dem::Particles p = bed.particles();
-  const dem::PairList start = [&] {
-    dem::PairList pairs = dem::carry_springs(dem::PairList{}, dem::cell_list_pairs(p, bed.skin()));
-    for (const dem::ContactRecord& c : bed.contacts())
-      if (c.j >= 0) dem::detail::restore_pair_spring(pairs, c);
-    return pairs;
-  }();
+  const dem::PairList start =
+      dem::detail::tracked_pairs(dem::cell_list_pairs(p, bed.skin()), bed.contacts());
   const dem::ContactLaw law{bed.config().contact};
   const double dt = bed.config().dt;
   dem::PairList pairs = start;

@@ -84,15 +84,6 @@ void expect_kernels_agree(const Particles& p, const PairList& pairs, const Conta
   }
 }
 
-/// The tracked pairs of a state as its world holds them: the candidate pairs with the springs
-/// and forces of the grain-grain contacts.
-PairList tracked_pairs(std::vector<IndexPair> candidates, const std::vector<ContactRecord>& live) {
-  PairList pairs = carry_springs(PairList{}, candidates);
-  for (const ContactRecord& c : live)
-    if (c.j >= 0) detail::restore_pair_spring(pairs, c);
-  return pairs;
-}
-
 /// The state a few steps ahead without forces (x += s dt v): contacts form and break, as in
 /// the next steps' force evaluations.
 Particles drifted(Particles p, double by) {
@@ -136,7 +127,7 @@ TEST(PairKernels, SimdMatchesScalarBitForBitOnATappedBed) {
     world.step(test::tap_box(k, dt));
     if (k % 40 != 0) continue;
     const Particles& p = world.particles();
-    const PairList pairs = tracked_pairs(cell_list_pairs(p, config.skin), world.contacts());
+    const PairList pairs = detail::tracked_pairs(cell_list_pairs(p, config.skin), world.contacts());
     const ContactLaw law{config.contact};
     expect_kernels_agree(drifted(p, dt), pairs, law, dt, detail::PlainSeparation{}, cov);
     expect_kernels_agree(drifted(p, 20.0 * dt), pairs, law, dt, detail::PlainSeparation{}, cov);
@@ -163,8 +154,8 @@ TEST(PairKernels, SimdMatchesScalarBitForBitOnACompressedPeriodicPacking) {
     for (int s = 0; s < 50; ++s) world.step(world.side() * (1.0 - 0.05 * dt));
     const Particles& p = world.particles();
     const double side = world.side();
-    const PairList pairs =
-        tracked_pairs(periodic_cell_list_pairs(p, side, world.config().skin), world.contacts());
+    const PairList pairs = detail::tracked_pairs(
+        periodic_cell_list_pairs(p, side, world.config().skin), world.contacts());
     for (std::size_t k = 0; k < pairs.size(); ++k)
       across += pairs.touching[k] && std::fabs(p.x[pairs.i[k]] - p.x[pairs.j[k]]) > 0.5 * side;
     // Drifted states are not wrapped back into the box: the minimum image takes either.

@@ -182,4 +182,15 @@ inline void restore_pair_spring(PairList& pairs, const ContactRecord& s) {
   pairs.touching[*k] = 1;
 }
 
+/// The tracked pairs of a state as its world holds them: `candidates` (sorted by (i, j)) with
+/// the springs and forces of the grain-grain contacts among `live` (wall contacts are skipped).
+/// For the kernels' tests and benchmarks, which evaluate the pair forces outside a world.
+inline PairList tracked_pairs(const std::vector<IndexPair>& candidates,
+                              const std::vector<ContactRecord>& live) {
+  PairList pairs = carry_springs(PairList{}, candidates);
+  for (const ContactRecord& c : live)
+    if (c.j >= 0) restore_pair_spring(pairs, c);
+  return pairs;
+}
+
 }  // namespace gn::dem::detail
