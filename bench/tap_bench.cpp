@@ -3,7 +3,8 @@
 //   BM_TapCycle512  one full Gamma = 4 tap (half-sine box motion) and relaxation to equilibrium
 //                   with the default detector, from the settled 512-grain deposit; what tapsim
 //                   does once per snapshot. bench/compare-lammps times LAMMPS on the same work.
-//   BM_Step512      the settled bed stepped at rest: the bare cost of World::step.
+//   BM_Step512      the settled bed stepped at rest, in runs as dem::relax steps it: the bare
+//                   cost of a step.
 //   BM_TapScaling/N one Gamma = 4 tap as the presets tap (nu = kPaperNu) of a bed of N = 512,
 //                   2048, 8192 grains in a box widened with N (same height): the cost per
 //                   particle-step should not grow with N (cell lists, per-grain work).
@@ -16,6 +17,7 @@
 // every iteration does bit-identical work.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <numbers>
@@ -101,10 +103,15 @@ void time_steps_at_rest(benchmark::State& state, dem::World world,
                         std::uint64_t steps_per_iteration) {
   const auto n = static_cast<double>(world.particles().size());
   const dem::BoxState rest{};
+  const std::uint64_t kRun = dem::EquilibriumParams{}.check_every;
   double elapsed_ns = 0.0;
   for (auto _ : state) {
     const auto t0 = Clock::now();
-    for (std::uint64_t s = 0; s < steps_per_iteration; ++s) world.step(rest);
+    // In runs of the detector's check interval, as dem::relax steps a bed at rest.
+    for (std::uint64_t s = 0; s < steps_per_iteration; s += kRun)
+      world.advance([&](const auto& step) {
+        for (std::uint64_t k = s; k < std::min(s + kRun, steps_per_iteration); ++k) step(rest);
+      });
     benchmark::DoNotOptimize(world.particles().x.data());
     elapsed_ns += ns_between(t0, Clock::now());
   }

@@ -1,5 +1,6 @@
-// Determinism (STYLE §8): a seeded 64-grain deposit-and-tap run is bit-reproducible in-process,
-// matches a committed hash, and resuming from a stored state continues bit-exactly.
+// Determinism: a seeded 64-grain deposit-and-tap run is bit-reproducible in-process, matches a
+// committed hash, resuming from a stored state continues bit-exactly, and World::advance gives
+// the trajectory of World::step.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -24,21 +25,27 @@ WorldConfig small_box() {
   return c;
 }
 
-// The scene: 64 grains, seed 11, dropped from a 30 d high dilute column and relaxed (capped at
-// 10 time units: the top grains need ~8 to land), then two taps at Gamma = 4 with the default nu
-// (20000 steps of motion each; relaxations capped at 8: the slow pulse throws the top grains
-// ~4 d high, ~6 time units of flight): ~3.6e5 steps. Equilibrium is not the point here; the caps
-// keep it short.
-World seeded_run() {
+// 64 grains dropped from a 30 d high dilute column and relaxed (capped at 10 time units: the top
+// grains need ~8 to land): a settled pile.
+World settled_pile(std::uint64_t seed) {
   DepositParams d;
   d.n = 64;
   d.width = 5.0;
-  d.seed = 11;
+  d.seed = seed;
   World w(small_box(), random_column(d));
   EquilibriumParams settle;
   settle.max_relax = 10.0;
   EquilibriumDetector det(settle);
   relax(w, det);
+  return w;
+}
+
+// The scene: the pile of seed 11, then two taps at Gamma = 4 with the default nu (20000 steps
+// of motion each; relaxations capped at 8: the slow pulse throws the top grains ~4 d high, ~6
+// time units of flight): ~3.6e5 steps. Equilibrium is not the point here; the caps keep it
+// short.
+World seeded_run() {
+  World w = settled_pile(11);
   EquilibriumParams quick;
   quick.max_relax = 8.0;
   EquilibriumDetector tap_det(quick);
@@ -77,15 +84,7 @@ TEST(Determinism, MatchesCommittedHash) {
 // bit-identically to the original. The cut is at several points of a tap on a settled pile:
 // mid-rise, mid-fall (box moving, grains in flight and colliding) and after it.
 TEST(Determinism, ResumeFromStoredStateIsBitExact) {
-  DepositParams d;
-  d.n = 64;
-  d.width = 5.0;
-  d.seed = 5;
-  World base(small_box(), random_column(d));
-  EquilibriumParams settle;
-  settle.max_relax = 10.0;
-  EquilibriumDetector det(settle);
-  relax(base, det);
+  World base = settled_pile(5);
   ASSERT_GT(base.contacts().size(), 64u);  // a settled pile
   const double dt = base.config().dt;
   for (const std::uint64_t cut : {1000u, 2500u, 4000u}) {
@@ -106,6 +105,46 @@ TEST(Determinism, ResumeFromStoredStateIsBitExact) {
     expect_bit_identical(original, resumed);
     EXPECT_EQ(original.steps(), t0 + cut + 3000);
   }
+}
+
+// World::advance takes the closing half-kick of one step and the opening one of the next in one
+// pass; it must give the trajectory of one World::step per call, bit for bit. Runs of several
+// lengths (1, 7, 100, 2500 steps: a run of one step has no fused kick, the others have many)
+// through a tap on a settled pile: the box rising and falling, grains in flight and landing,
+// the neighbour lists rebuilt on the way.
+TEST(Determinism, AdvanceInRunsIsStepByStep) {
+  const World base = settled_pile(5);
+  const double dt = base.config().dt;
+  for (const std::uint64_t run : {1u, 7u, 100u, 2500u}) {
+    World stepped = base, advanced = base;
+    const std::uint64_t rebuilds = stepped.rebuilds();
+    for (std::uint64_t k = 1; k <= 5000; ++k) stepped.step(tap_box(k, dt));
+    for (std::uint64_t k0 = 1; k0 <= 5000; k0 += run)
+      advanced.advance([&](const auto& step) {
+        for (std::uint64_t k = k0; k < k0 + run && k <= 5000; ++k) step(tap_box(k, dt));
+      });
+    expect_bit_identical(stepped, advanced);
+    EXPECT_GT(stepped.rebuilds(), rebuilds);  // the lists were rebuilt within the runs
+  }
+}
+
+// Inside a run the velocities are half a kick behind: reading the state there is a bug, and
+// aborts instead of giving wrong numbers.
+TEST(DeterminismDeathTest, ReadingTheStateInsideARunAborts) {
+  DepositParams d;
+  d.n = 16;
+  d.width = 5.0;
+  World w(small_box(), random_column(d));
+  EXPECT_DEATH(w.advance([&](const auto& step) {
+    step(BoxState{});
+    static_cast<void>(w.particles());
+  }),
+               "kick_pending_");
+  EXPECT_DEATH(w.advance([&](const auto& step) {
+    step(BoxState{});
+    static_cast<void>(w.kinetic_energy());
+  }),
+               "kick_pending_");
 }
 
 }  // namespace

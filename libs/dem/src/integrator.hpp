@@ -16,6 +16,10 @@ namespace gn::dem::detail {
 /// 0 without gravity). Returns whether some grain is now farther than sqrt(limit2) from its
 /// reference position (xr + ux, yr + uy): (ux, uy) is a displacement common to every grain
 /// (World follows a bed that moves as a whole with it; 0 for no shift).
+/// With kKickFirst, each grain first gets the second half-kick of the step before (kick(), with
+/// the same forces F): kick() then kick_drift() in one pass, the same operations in the same
+/// order per grain, so the same bits.
+template <bool kKickFirst = false>
 inline bool kick_drift(std::size_t n, double dt, double* __restrict x, double* __restrict y,
                        double* __restrict th, double* __restrict vx, double* __restrict vy,
                        double* __restrict w, double* __restrict fx, double* __restrict fy,
@@ -29,6 +33,11 @@ inline bool kick_drift(std::size_t n, double dt, double* __restrict x, double* _
   // other, a chain of dependent adds that slowed the whole loop.
   std::int64_t far = 0;
   for (std::size_t k = 0; k < n; ++k) {
+    if constexpr (kKickFirst) {
+      vx[k] += half * fx[k] * im[k];
+      vy[k] += half * fy[k] * im[k];
+      w[k] += half * tq[k] * ii[k];
+    }
     vx[k] += half * fx[k] * im[k];
     vy[k] += half * fy[k] * im[k];
     w[k] += half * tq[k] * ii[k];

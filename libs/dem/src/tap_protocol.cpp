@@ -1,6 +1,7 @@
 // Half-sine tap and relaxation loop.
 #include "gn/dem/tap_protocol.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "gn/core/error.hpp"
@@ -16,11 +17,17 @@ RelaxResult relax(World& world, EquilibriumDetector& detector) {
   RelaxResult result;
   while (true) {
     if (detector.update(world)) break;
-    if (world.steps() - start >= max_steps) {
+    const std::uint64_t done = world.steps() - start;
+    if (done >= max_steps) {
       result.capped = true;
       break;
     }
-    world.step(BoxState{0.0, 0.0});
+    // Until the detector's next check (or the cap) nothing looks at the world: one run of
+    // steps. The detector's update() between its checks does nothing.
+    const std::uint64_t run = std::min(detector.steps_to_check(world.steps()), max_steps - done);
+    world.advance([run](const auto& step) {
+      for (std::uint64_t k = 0; k < run; ++k) step(BoxState{0.0, 0.0});
+    });
   }
   result.relax_time = static_cast<double>(world.steps() - start) * dt;
   // Of the state the relaxation ends in: a capped one ends between two checks, so the
@@ -33,8 +40,9 @@ RelaxResult relax(World& world, EquilibriumDetector& detector) {
 RelaxResult tap(World& world, const TapParams& tap, EquilibriumDetector& detector) {
   if (!(tap.gamma >= 0.0)) usage_error("tap intensity Gamma must be >= 0, got {}", tap.gamma);
   const std::uint64_t start = world.steps();
-  for_each_tap_step(tap, world.config().dt, world.config().gravity,
-                    [&world](const BoxState& box) { world.step(box); });
+  world.advance([&tap, &world](const auto& step) {
+    for_each_tap_step(tap, world.config().dt, world.config().gravity, step);
+  });
   RelaxResult result = relax(world, detector);
   result.steps = world.steps() - start;
   return result;

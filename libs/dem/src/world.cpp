@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "gn/core/error.hpp"
 #include "integrator.hpp"
@@ -195,25 +196,42 @@ void World::compute_forces() {
   pair_forces();
 }
 
-GN_DEM_AVX2_CLONES void World::step(const BoxState& box_next) {
+void World::step(const BoxState& box_next) {
+  open_step(box_next);
+  close_step();
+}
+
+GN_DEM_AVX2_CLONES void World::open_step(const BoxState& box_next) {
   Particles& p = p_;
   const std::size_t n = p.size();
   const double* const weight = weights().data();
+  const auto kick_drift = [&](auto kick_first) {
+    return detail::kick_drift<decltype(kick_first)::value>(
+        n, config_.dt, p.x.data(), p.y.data(), p.theta.data(), p.vx.data(), p.vy.data(),
+        p.omega.data(), p.fx.data(), p.fy.data(), p.torque.data(), p.inv_mass.data(),
+        p.inv_inertia.data(), weight, x_ref_.data(), y_ref_.data(), 0.25 * skin_ * skin_, shift_x_,
+        shift_y_);
+  };
   // Rebuild the pair list once some grain has moved more than skin/2 since the last build:
   // then no pair outside the list can have come into contact.
   const bool moved_far =
-      detail::kick_drift(n, config_.dt, p.x.data(), p.y.data(), p.theta.data(), p.vx.data(),
-                         p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(), p.torque.data(),
-                         p.inv_mass.data(), p.inv_inertia.data(), weight, x_ref_.data(),
-                         y_ref_.data(), 0.25 * skin_ * skin_, shift_x_, shift_y_);
+      kick_pending_ ? kick_drift(std::true_type{}) : kick_drift(std::false_type{});
+  kick_pending_ = false;  // a step that throws below leaves the world as step() would
   box_ = box_next;
   ++lists_age_;
   if (stale_lists_ || !lists_hold(moved_far)) rebuild_pairs();
   wall_pass();
   pair_forces();
-  detail::kick(n, config_.dt, p.vx.data(), p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(),
-               p.torque.data(), p.inv_mass.data(), p.inv_inertia.data());
+  kick_pending_ = true;
   ++steps_;
+}
+
+GN_DEM_AVX2_CLONES void World::close_step() {
+  if (!kick_pending_) return;
+  Particles& p = p_;
+  detail::kick(p.size(), config_.dt, p.vx.data(), p.vy.data(), p.omega.data(), p.fx.data(),
+               p.fy.data(), p.torque.data(), p.inv_mass.data(), p.inv_inertia.data());
+  kick_pending_ = false;
 }
 
 std::vector<ContactRecord> World::contacts() const {
@@ -258,6 +276,6 @@ void World::restore_springs(const std::vector<ContactRecord>& stored) {
   }
 }
 
-double World::kinetic_energy() const { return dem::kinetic_energy(p_); }
+double World::kinetic_energy() const { return dem::kinetic_energy(particles()); }
 
 }  // namespace gn::dem

@@ -45,6 +45,11 @@ class EquilibriumDetector {
   /// Checks the world at its current step (call every step; it samples every check_every).
   /// Returns true once the packing is in equilibrium.
   bool update(const World& world);
+  /// Steps from `step` to the next check after it (1 to check_every). Between two checks
+  /// update() returns false and looks at nothing, so those steps may run without it.
+  [[nodiscard]] std::uint64_t steps_to_check(std::uint64_t step) const {
+    return p_.check_every - (step - start_) % p_.check_every;
+  }
   /// Number of free rollers at the last check.
   [[nodiscard]] int rattlers() const { return rattlers_; }
   [[nodiscard]] const EquilibriumParams& params() const { return p_; }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "gn/core/error.hpp"
 #include "gn/dem/cell_list.hpp"
 #include "gn/dem/contact_law.hpp"
 #include "gn/dem/pair_list.hpp"
@@ -62,10 +63,33 @@ class World {
   /// Advances one step; the box moves to `box_next` (its state at t + dt).
   void step(const BoxState& box_next);
 
-  [[nodiscard]] const Particles& particles() const { return p_; }
+  /// Advances by the steps that `run` makes: `run(step)` calls `step(box_next)` once per step,
+  /// as it would call World::step(box_next), and looks at nothing of the world in between.
+  /// The trajectory is bit for bit that of one World::step per call; between two steps of a
+  /// run the closing half-kick of the first and the opening one of the next are taken in one
+  /// pass over the grains instead of two (a step of the bed at rest 5% shorter). Until `run`
+  /// returns, the velocities are half a kick behind: particles(), mutable_particles() and
+  /// kinetic_energy() abort if called. If `run` throws between steps, the world is left as
+  /// after its last step; a step that throws leaves it as World::step does.
+  template <typename Run>
+  void advance(Run&& run) {
+    try {
+      run([this](const BoxState& box_next) { open_step(box_next); });
+    } catch (...) {
+      close_step();
+      throw;
+    }
+    close_step();
+  }
+
+  [[nodiscard]] const Particles& particles() const {
+    GN_ASSERT(!kick_pending_);
+    return p_;
+  }
   /// Write access to the state between steps (tests, restoring). Anything may change: the
   /// cached weights and the neighbour and wall lists are rebuilt before the next forces.
   [[nodiscard]] Particles& mutable_particles() {
+    GN_ASSERT(!kick_pending_);
     weights_valid_ = false;
     stale_lists_ = true;
     return p_;
@@ -111,6 +135,11 @@ class World {
     bool touching = false;
   };
 
+  /// A step without its closing half-kick (v += F/m dt/2 with the new forces), which is left
+  /// pending; if one is pending from the step before, it is taken first, grain by grain.
+  void open_step(const BoxState& box_next);
+  /// Takes the pending half-kick, if any.
+  void close_step();
   void rebuild_pairs();
   /// Whether the pair and wall lists still hold every contact that can form this step; may
   /// re-centre the reference positions on the bed's common displacement (see world.cpp).
@@ -136,7 +165,8 @@ class World {
   std::vector<WallSpring> walls_;     ///< 3 per grain: floor, left, right
   std::vector<double> weight_;        ///< m g per grain
   bool weights_valid_ = false;
-  bool stale_lists_ = false;  ///< state edited from outside: rebuild before the next forces
+  bool stale_lists_ = false;   ///< state edited from outside: rebuild before the next forces
+  bool kick_pending_ = false;  ///< inside advance(): the last step's closing half-kick not taken
   std::vector<double> x_ref_, y_ref_;  ///< positions at the last rebuild
   double box_ref_y_ = 0.0;             ///< box position at the last rebuild
   /// Displacement common to every grain since the last rebuild (the bed moving as a whole):
