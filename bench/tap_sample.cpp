@@ -22,7 +22,9 @@
 // check to the verdict (stable_steps at least, longer while a load-bearing grain is faster than
 // v_tol). The detector is timed apart from World::step (its checks run every check_every steps
 // of the relaxation). The phase bookkeeping (floor test per step, a contact list per check) is
-// outside the timed calls.
+// outside the timed calls. It looks at the world after every step, so it steps with
+// World::step, one at a time: the same trajectory as dem::tap's runs (World::advance), about 6%
+// more time per step.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
