@@ -33,6 +33,8 @@ inline bool kick_drift(std::size_t n, double dt, double* __restrict x, double* _
   // other, a chain of dependent adds that slowed the whole loop.
   std::int64_t far = 0;
   for (std::size_t k = 0; k < n; ++k) {
+    // The half-kicks written out as in kick(), not through a shared inline function: GCC did
+    // not vectorise this loop through one (BM_Step512 8.7 -> 11.1 ns per particle-step).
     if constexpr (kKickFirst) {
       vx[k] += half * fx[k] * im[k];
       vy[k] += half * fy[k] * im[k];
