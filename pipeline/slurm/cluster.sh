@@ -2,11 +2,21 @@
 # munged, slurmctld and slurmd started as root in the foreground-mode (-D / -F) under this shell,
 # with every file (config, key, sockets, state, spool, logs) in the folder $1.
 #   cluster_start DIR   starts the three daemons, exports SLURM_CONF, waits for the node
-#   cluster_stop        stops every daemon it started, by pid (idempotent; call it from a trap)
+#   cluster_stop        cancels the jobs left in it, then stops every daemon it started, by pid
+#                       (idempotent; call it from a trap)
 cluster_pids=()
 
 cluster_stop() {
   local pid
+  # First the jobs still running (a test that failed midway leaves some): their slurmstepd
+  # processes belong to no daemon's pid and would outlive the cluster.
+  if [ ${#cluster_pids[@]} -gt 0 ]; then
+    scancel --quiet --full --user="$(id -un)" 2>/dev/null || true
+    for _ in $(seq 1 100); do
+      [ -z "$(squeue -h -o %i 2>/dev/null)" ] && break
+      sleep 0.1
+    done
+  fi
   for pid in "${cluster_pids[@]}"; do kill "$pid" 2>/dev/null || true; done
   for pid in "${cluster_pids[@]}"; do
     for _ in $(seq 1 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done

@@ -55,7 +55,10 @@ for _ in $(seq 1 100); do
   [ -z "$(squeue -h -j "${tap_job}_1" -t RUNNING,COMPLETING 2>/dev/null)" ] && break
   sleep 0.1
 done
-left=$(sqlite3 -readonly "$shard" ".timeout 2000" "$own_run")
+# Read-write: a kill in the middle of a write leaves a hot journal, which only a connection that
+# may write rolls back (a read-only one fails with "attempt to write a readonly database"); the
+# requeued task's own open would roll it back the same way.
+left=$(sqlite3 "$shard" ".timeout 2000" "$own_run")
 [ "$left" -ge 2 ] || fail "the killed task's run is not left unfinished (the kill came too late)"
 scontrol requeue "${tap_job}_1" || fail "scontrol requeue ${tap_job}_1 failed"
 # Once it has finished, the user's recovery: make slurm again. The merge waiting on the killed
