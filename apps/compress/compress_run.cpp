@@ -259,7 +259,9 @@ int run(Config config) {
   const bool created = run_id == 0;
   if (!created) {
     db.require_intact();  // before the claim, the first write
-    runs.claim(run_id);
+    // Finished meanwhile by the process that owned it: nothing to do. Otherwise the driver reads
+    // the run's stored states after the claim, when no other process writes them.
+    if (!runs.claim(run_id)) return print_result(config, db, run_id);
   } else {
     run_id = runs.create("compress", static_cast<std::int64_t>(config.seed),
                          std::string(code_version()), to_params(config));

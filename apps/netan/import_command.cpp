@@ -125,8 +125,13 @@ int import_command(int argc, char** argv) {
       return 0;
     }
     db.require_intact();  // before the claim, the first write
+    if (!runs.claim(run_id)) {
+      fmt::print(stderr, "nothing to do: these files became run {} in '{}' meanwhile\n", run_id,
+                 c.db);
+      return 0;
+    }
+    // Read after the claim: the process that owned the run may have stored more before it ended.
     if (const auto last = store.last(run_id)) start = static_cast<std::size_t>(last->meta.seq);
-    runs.claim(run_id);
   } else {
     run_id = runs.create(kTool, 0, std::string(code_version()), params);
     created = true;

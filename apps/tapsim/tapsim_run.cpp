@@ -166,12 +166,25 @@ int run(Config config) {
     // Everything that may find the database damaged comes before the claim, the first write:
     // a refused resume changes nothing.
     db.require_intact();
-    const auto last = snaps.last(run_id);
-    if (last) {
-      seq = last->meta.seq;
-      world.emplace(world_from(config, *last, static_cast<std::uint64_t>(last->meta.steps)));
+    std::optional<store::Snapshot> last;
+    const auto resume_from_last = [&] {
+      last = snaps.last(run_id);
+      seq = last ? last->meta.seq : 0;
+      world.reset();
+      if (last)
+        world.emplace(world_from(config, *last, static_cast<std::uint64_t>(last->meta.steps)));
+    };
+    resume_from_last();
+    if (!runs.claim(run_id)) {
+      if (!config.quiet)
+        fmt::print(stderr, "run {} was finished meanwhile by another process; nothing to do\n",
+                   run_id);
+      print_id();
+      return 0;
     }
-    runs.claim(run_id);
+    // Read again: the process that owned the run until now may have stored more before it
+    // ended. From the claim on, no other process writes it.
+    resume_from_last();
     if (!config.quiet) {
       if (last)
         fmt::print(stderr, "run {}: resuming after snapshot {} of {}\n", run_id, seq, config.taps);

@@ -167,7 +167,9 @@ TEST(Concurrency, IdenticalTapsimsStartTheRunOnce) {
     int ok = 0;
     for (const auto& r : results) {
       // The one that starts the run finishes it; a twin either finds it being written (exit 1,
-      // the environment) or, if it comes last, already finished (exit 0, nothing to do).
+      // the environment) or already finished (exit 0, nothing to do), also when the run ends
+      // between the twin's choice of it and its claim (once, under load, the twin took the run
+      // over then and stored its snapshots a second time: a UNIQUE failure).
       if (r.exit_code == 0) {
         ++ok;
       } else {

@@ -173,12 +173,29 @@ TEST(RunStore, ClaimRefusesARunOwnedByALiveProcessOnThisHost) {
   Statement up(db, "UPDATE runs SET pid = ? WHERE run_id = ?");
   up.bind(1, static_cast<std::int64_t>(getppid())).bind(2, id);
   up.run();
-  EXPECT_THROW(runs.claim(id), RuntimeError);
+  EXPECT_THROW((void)runs.claim(id), RuntimeError);
   // A dead owner (no such pid) is taken over.
   up.bind(1, std::int64_t{std::numeric_limits<int>::max()}).bind(2, id);
   up.run();
-  runs.claim(id);
+  EXPECT_TRUE(runs.claim(id));
   EXPECT_EQ(runs.get(id)->pid, getpid());
+}
+
+TEST(RunStore, ClaimOfARunFinishedMeanwhileTakesNothingOver) {
+  // A twin found the run 'running'; its owner then finished it and exited. Taking it over
+  // would make the twin write the run's snapshots again.
+  TempDir dir;
+  Database db(dir.file("r.db"), OpenMode::ReadWrite);
+  RunStore runs(db);
+  const auto id = runs.create("tapsim", 1, "test", {});
+  const std::int64_t dead = std::numeric_limits<int>::max();
+  Statement up(db, "UPDATE runs SET pid = ? WHERE run_id = ?");
+  up.bind(1, dead).bind(2, id);
+  up.run();
+  runs.mark_finished(id);
+  EXPECT_FALSE(runs.claim(id));
+  EXPECT_EQ(runs.get(id)->pid, dead);
+  EXPECT_EQ(runs.get(id)->status, "finished");
 }
 
 TEST(RunStore, UuidsAreVersion4AndDistinct) {

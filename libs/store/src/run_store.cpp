@@ -200,17 +200,21 @@ void RunStore::set_label(std::int64_t run_id, const std::string& sweep, const st
   st.run();
 }
 
-void RunStore::claim(std::int64_t run_id) {
+bool RunStore::claim(std::int64_t run_id) {
   Transaction tx(db_);
   const auto run = get(run_id);
   if (!run) usage_error("database '{}' has no run {}", db_.path(), run_id);
   if (run->host == host_name() && process_alive(run->pid))
     runtime_error("run {} in '{}' is still being written by process {} on this host", run_id,
                   db_.path(), run->pid);
+  // Read under the write lock: the owner may have finished the run and exited since the caller
+  // found it 'running'. Taking it over then would write its snapshots a second time.
+  if (run->status == "finished") return false;
   Statement up(db_, "UPDATE runs SET host = ?, pid = ? WHERE run_id = ?");
   up.bind(1, host_name()).bind(2, static_cast<std::int64_t>(getpid())).bind(3, run_id);
   up.run();
   tx.commit();
+  return true;
 }
 
 bool RunStore::remove_if_empty(std::int64_t run_id) {

@@ -60,9 +60,12 @@ class RunStore {
                                                      const std::string& value);
   [[nodiscard]] std::optional<RunRecord> get(std::int64_t run_id);
   [[nodiscard]] Params params(std::int64_t run_id);
-  /// Takes over a 'running' run for this process (after a crash). Throws RuntimeError if
-  /// another live process on this host still owns it.
-  void claim(std::int64_t run_id);
+  /// Takes over a 'running' run for this process (after a crash) and returns true. Throws
+  /// RuntimeError if another live process on this host still owns it. Returns false, changing
+  /// nothing, if the run is finished: its owner ended it since the caller chose it. Whatever the
+  /// caller read of the run before the claim may be stale (a twin may have written more before it
+  /// ended); after a true claim no other process writes the run, so read it again.
+  [[nodiscard]] bool claim(std::int64_t run_id);
   void mark_finished(std::int64_t run_id);
   /// Deletes a run with no snapshots and no jamming probes (one whose first write failed), so
   /// that a failed command leaves no empty 'running' run. Returns whether it was deleted.
