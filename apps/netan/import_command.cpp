@@ -126,8 +126,8 @@ int import_command(int argc, char** argv) {
     }
     db.require_intact();  // before the claim, the first write
     if (!runs.claim(run_id)) {
-      fmt::print(stderr, "nothing to do: these files became run {} in '{}' meanwhile\n", run_id,
-                 c.db);
+      fmt::print(stderr, "nothing to do: run {} of these files was finished meanwhile in '{}'\n",
+                 run_id, c.db);
       return 0;
     }
     // Read after the claim: the process that owned the run may have stored more before it ended.
