@@ -10,6 +10,7 @@
 #include <numbers>
 #include <thread>
 
+#include "bad_input.hpp"
 #include "db_dump.hpp"
 #include "gn/store/database.hpp"
 #include "gn/store/snapshot_store.hpp"
@@ -19,6 +20,8 @@
 namespace gn {
 namespace {
 
+using test::BadInput;
+using test::count_lines;
 using test::dump;
 using test::expect_identical;
 using test::Process;
@@ -33,10 +36,6 @@ std::vector<std::string> compress(const std::string& db, std::vector<std::string
       "0.76",      "--probe-step", "0.02", "--phi-j-tol", "0.004", "-q"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   return argv;
-}
-
-int count_lines(const std::string& s) {
-  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
 }
 
 double query_double(store::Database& db, const std::string& sql) {
@@ -66,15 +65,6 @@ double pressure_from_rows(const store::Snapshot& s) {
   return 0.5 * sum / (side * side);
 }
 
-struct BadInput {
-  std::vector<std::string> args;
-  std::string mentions;  ///< the message must name the offending value or option
-};
-
-void PrintTo(const BadInput& b, std::ostream* os) {
-  for (const auto& a : b.args) *os << a << ' ';
-}
-
 class CompressBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(CompressBadInput, ExitsTwoWithOneLineAndLeavesTheDatabaseUnchanged) {
@@ -88,10 +78,7 @@ TEST_P(CompressBadInput, ExitsTwoWithOneLineAndLeavesTheDatabaseUnchanged) {
   std::vector<std::string> args = {GN_COMPRESS, "--db", db};
   args.insert(args.end(), GetParam().args.begin(), GetParam().args.end());
   const auto r = run_process(args, dir.file("bad"));
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(count_lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find(GetParam().mentions), std::string::npos) << r.err;
-  EXPECT_EQ(gn::test::read_bytes(db), before);
+  test::expect_refused(r, GetParam(), db, before);
 }
 
 INSTANTIATE_TEST_SUITE_P(

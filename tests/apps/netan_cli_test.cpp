@@ -13,6 +13,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "bad_input.hpp"
 #include "gn/network/json_report.hpp"
 #include "gn/network/snapshot_analysis.hpp"
 #include "gn/store/database.hpp"
@@ -25,15 +26,13 @@
 namespace gn {
 namespace {
 
+using test::BadInput;
+using test::count_lines;
 using test::run_process;
 
 using gn::test::TempDir;
 
 std::string bytes_of(const std::string& path) { return gn::test::read_bytes(path); }
-
-int count_lines(const std::string& s) {
-  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
-}
 
 test::ProcessResult netan(const TempDir& dir, std::vector<std::string> args) {
   args.insert(args.begin(), GN_NETAN);
@@ -384,15 +383,7 @@ TEST(NetanAnalyze, APeriodicSnapshotUsesTheTorusAndTheWholeBox) {
   EXPECT_NEAR(m->network.sigma_xy, 0.0, 1e-12);
 }
 
-struct BadInput {
-  std::vector<std::string> args;  ///< after "netan"; "DB" is replaced by the database path
-  std::string mentions;
-};
-
-void PrintTo(const BadInput& b, std::ostream* os) {
-  for (const auto& a : b.args) *os << a << ' ';
-}
-
+// The arguments come after "netan"; "DB" stands for the fixture database's path.
 class NetanBadInput : public NetanDb, public ::testing::WithParamInterface<BadInput> {};
 
 TEST_P(NetanBadInput, ExitsTwoWithOneLineAndLeavesTheDatabaseUnchanged) {
@@ -404,10 +395,7 @@ TEST_P(NetanBadInput, ExitsTwoWithOneLineAndLeavesTheDatabaseUnchanged) {
     if (a == "DB") a = db;
   }
   const auto r = netan(dir_, args);
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(count_lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find(GetParam().mentions), std::string::npos) << r.err;
-  EXPECT_EQ(bytes_of(db), before);
+  test::expect_refused(r, GetParam(), db, before);
 }
 
 INSTANTIATE_TEST_SUITE_P(

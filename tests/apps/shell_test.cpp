@@ -21,13 +21,10 @@
 namespace gn {
 namespace {
 
+using test::count_lines;
 using test::ProcessResult;
 using test::run_process;
 using test::TempDir;
-
-int count_lines(const std::string& s) {
-  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
-}
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;

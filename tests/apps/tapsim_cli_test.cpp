@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "bad_input.hpp"
 #include "db_dump.hpp"
 #include "gn/store/database.hpp"
 #include "gn/store/run_store.hpp"
@@ -23,6 +24,8 @@
 namespace gn {
 namespace {
 
+using test::BadInput;
+using test::count_lines;
 using test::dump;
 using test::expect_identical;
 using test::Process;
@@ -40,19 +43,6 @@ std::vector<std::string> tapsim(const std::string& db, std::vector<std::string> 
   return argv;
 }
 
-int count_lines(const std::string& s) {
-  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
-}
-
-struct BadInput {
-  std::vector<std::string> args;
-  std::string mentions;  ///< the message must name the offending value or option
-};
-
-void PrintTo(const BadInput& b, std::ostream* os) {
-  for (const auto& a : b.args) *os << a << ' ';
-}
-
 class TapsimBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(TapsimBadInput, ExitsTwoWithOneLineAndLeavesTheDatabaseUnchanged) {
@@ -65,10 +55,7 @@ TEST_P(TapsimBadInput, ExitsTwoWithOneLineAndLeavesTheDatabaseUnchanged) {
   std::vector<std::string> args = {GN_TAPSIM, "--db", db};
   args.insert(args.end(), GetParam().args.begin(), GetParam().args.end());
   const auto r = run_process(args, dir.file("bad"));
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(count_lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find(GetParam().mentions), std::string::npos) << r.err;
-  EXPECT_EQ(bytes_of(db), before);
+  test::expect_refused(r, GetParam(), db, before);
 }
 
 INSTANTIATE_TEST_SUITE_P(
