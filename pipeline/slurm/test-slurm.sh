@@ -25,9 +25,11 @@ source "$here/slurm/cluster.sh"
 trap cluster_stop EXIT
 cluster_start "$work/cluster" || fail "the private cluster did not start"
 
-# The tiny preset with 10 taps per Gamma, so that a measurement task lives long enough to be
-# killed in the middle of its run.
-sweep=(PRESET=tiny TAPS=10 BUILD="$build" PROGRESS_EVERY=1)
+# The tiny preset with 30 taps per Gamma, so that a measurement task lives long enough to be
+# killed in the middle of its run: its 48 grains tap at about 7 taps per second (2026-12-25), and
+# with 10 taps a kill sent after the second snapshot arrived after the last one on a busy
+# machine (the poll, scancel and the daemons' delivery take a few tenths of a second each).
+sweep=(PRESET=tiny TAPS=30 BUILD="$build" PROGRESS_EVERY=1)
 t0=$(date +%s.%N)
 make --no-print-directory -C "$here" "${sweep[@]}" RESULTS="$work/local" -j 2 report \
   > "$work/local.log" 2>&1 || { tail -n 20 "$work/local.log"; fail "local make failed"; }
