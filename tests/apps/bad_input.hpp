@@ -26,9 +26,7 @@ inline void PrintTo(const BadInput& b, std::ostream* os) {
 /// `before`, its bytes before the tool ran.
 inline void expect_refused(const ProcessResult& r, const BadInput& bad, const std::string& db,
                            const std::string& before) {
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(count_lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find(bad.mentions), std::string::npos) << r.err;
+  expect_refusal(r, bad.mentions);
   EXPECT_EQ(read_bytes(db), before);
 }
 

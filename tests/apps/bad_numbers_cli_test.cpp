@@ -16,7 +16,6 @@
 namespace gn {
 namespace {
 
-using test::count_lines;
 using test::run_process;
 using test::TempDir;
 
@@ -189,9 +188,7 @@ class BadNumbers : public ::testing::TestWithParam<Case> {
 TempDir* BadNumbers::dir_ = nullptr;
 
 void expect_refused(const Case& c, const test::ProcessResult& r) {
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(count_lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find("--" + c.option), std::string::npos) << r.err;
+  test::expect_refusal(r, "--" + c.option);
 }
 
 TEST_P(BadNumbers, RefusedWithOneLineAndTheDatabaseUnchanged) {

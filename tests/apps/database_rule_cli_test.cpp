@@ -71,9 +71,7 @@ TEST_P(RefusedCommand, CreatesAndChangesNothing) {
   for (const auto& a : c.argv) argv.push_back(a == "{DB}" ? db : a == "{DIR}" ? dir.file("") : a);
   TempDir logs;  // not in `dir`, whose listing must not change
   const auto r = run_process(argv, logs.file("run"));
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(count_lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find(c.mentions), std::string::npos) << r.err;
+  test::expect_refusal(r, c.mentions);
   EXPECT_EQ(std::filesystem::exists(db), existed);
   if (existed) {
     EXPECT_TRUE(gn::test::read_bytes(db) == before) << "the database changed";

@@ -1,7 +1,9 @@
-// Running a tool as a subprocess with captured output (for end-to-end tests).
+// Running a tool as a subprocess with captured output, and what a refusal looks like (for
+// end-to-end tests).
 #pragma once
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -99,6 +101,13 @@ inline ProcessResult run_process(const std::vector<std::string>& argv, const std
 /// Lines of a captured stream (a tool's error is exactly one).
 inline int count_lines(const std::string& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
+
+/// Expects `r` to be a tool's refusal: exit 2 and one line on stderr that contains `mentions`.
+inline void expect_refusal(const ProcessResult& r, const std::string& mentions) {
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(mentions), std::string::npos) << r.err;
 }
 
 /// run_process as an unprivileged user when run by root (see Process).
