@@ -30,6 +30,7 @@
 #include "gn/network/force_networks.hpp"
 #include "gn/network/snapshot_analysis.hpp"
 #include "gn/store/metric_store.hpp"
+#include "gn/store/state_statistics.hpp"
 #include "gn/store/run_store.hpp"
 #include "gn/store/snapshot_store.hpp"
 #include "stored_packing.hpp"
@@ -190,7 +191,15 @@ int analyze_command(int argc, char** argv) {
   // A new analysis is recorded only when there is something to analyse.
   const std::vector<std::int64_t> pending =
       metrics.pending_snapshots(analysis ? analysis->analysis_id : 0, run);
+  // The states' statistics follow every change of the metrics; recomputed also when nothing is
+  // new, so that an analysis interrupted between its writes and this step is completed.
+  const auto refresh_statistics = [&db] {
+    store::Transaction tx(db);
+    store::refresh_state_statistics(db);
+    tx.commit();
+  };
   if (pending.empty()) {
+    refresh_statistics();
     if (quiet) return 0;
     if (analysis) {
       fmt::print(stderr, "nothing to do: every snapshot{} already has analysis {} ({})\n",
@@ -209,6 +218,7 @@ int analyze_command(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   const int threads = static_cast<int>(std::min<std::size_t>(jobs, pending.size()));
   const std::size_t done = analyze_all(db, pending, params, analysis->analysis_id, threads, quiet);
+  refresh_statistics();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!quiet) {

@@ -95,6 +95,12 @@ void SummaryOptions::validate() const {
   if (role) store::require_role("--role", *role);
 }
 
+po::options_description StatisticsOptions::options() {
+  po::options_description opts("netan statistics options");
+  opts.add_options()("help,h", "show this help and exit")("db", db_value(db), "results database");
+  return opts;
+}
+
 po::options_description ExportOptions::options() {
   po::options_description opts("netan export options");
   opts.add_options()("help,h", "show this help and exit")("db", db_value(db), "results database")(

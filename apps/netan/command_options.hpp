@@ -62,6 +62,13 @@ struct SummaryOptions {
 };
 
 /// `netan export`.
+/// netan statistics: the database whose state statistics to recompute.
+struct StatisticsOptions {
+  std::string db = "results.db";
+  boost::program_options::options_description options();
+  void validate() const {}
+};
+
 struct ExportOptions {
   std::string db = "results.db";
   std::int64_t snapshot = 0;  ///< required

@@ -21,6 +21,8 @@ int file_command(int argc, char** argv);
 int analyze_command(int argc, char** argv);
 /// `netan summary`: per-state means and 95% confidence intervals (summary_command.cpp).
 int summary_command(int argc, char** argv);
+/// `netan statistics`: recomputes every state's statistics (summary_command.cpp).
+int statistics_command(int argc, char** argv);
 /// `netan transient`: records the transient of tapsim runs (label_command.cpp).
 int transient_command(int argc, char** argv);
 /// `netan label`: records the sweep and role of runs, and a transient (label_command.cpp).
@@ -40,8 +42,10 @@ int merge_command(int argc, char** argv);
 inline constexpr Command kCommands[] = {
     {"analyze", "analyse the stored snapshots of a results database into its metric tables",
      analyze_command},
-    {"summary", "per-state means and 95% confidence intervals of the stored metrics",
+    {"summary", "per-state means and 95% confidence intervals (paper's and correlation-aware)",
      summary_command},
+    {"statistics", "recompute every state's statistics (after editing the database by hand)",
+     statistics_command},
     {"transient", "record how many taps of each tapsim run are its transient", transient_command},
     {"label", "record the sweep and role of runs (anneal, measurement, reference)", label_command},
     {"export", "write one stored snapshot as CSV, extended XYZ or LAMMPS dump files",

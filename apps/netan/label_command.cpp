@@ -13,6 +13,7 @@
 #include "gn/core/error.hpp"
 #include "gn/store/database.hpp"
 #include "gn/store/run_store.hpp"
+#include "gn/store/state_statistics.hpp"
 
 namespace po = boost::program_options;
 
@@ -43,6 +44,7 @@ void record_runs(const RunRecordOptions& o, bool all_if_none, Before before, Rec
       usage_error("run {} is a {} run: only tapsim runs have a transient", id, run->tool);
     record(runs, id, static_cast<std::int64_t>(i));
   }
+  store::refresh_state_statistics(db);  // a transient changes what a state holds
   tx.commit();
 }
 

@@ -1,7 +1,8 @@
-// netan summary: per state, n, mean and 95% confidence interval of the paper's quantities.
+// netan summary: per state, n, mean and both 95% confidence intervals of the paper's quantities;
+// netan statistics: recomputes them.
 //
-// The states, their transients and their statistics are the state_summary view of
-// schemas/004_states.sql (with the runs' sweep and role, schemas/007_roles.sql), the one definition
+// The states, their transients, their quantities and their statistics are the views of
+// schemas/views.sql and the table state_statistics (gn::store computes it), the one definition
 // the pipeline's SQL, its report and users' queries read too; this command only selects an analysis
 // and prints the view's rows.
 #include <fmt/format.h>
@@ -24,41 +25,48 @@
 #include "gn/core/error.hpp"
 #include "gn/store/database.hpp"
 #include "gn/store/metric_store.hpp"
+#include "gn/store/state_statistics.hpp"
 
 namespace po = boost::program_options;
 
 namespace gn::netan {
 namespace {
 
+/// A quantity of a whole packing, from the schema's `quantities` view (schemas/views.sql).
 struct Quantity {
-  const char* column;  ///< stem of state_summary's <stem>_mean and <stem>_ci, and of the CSV's
-  const char* label;   ///< in the table
+  std::string column;  ///< stem of state_summary's <stem>_mean, <stem>_ci, ... and of the CSV's
+  std::string label;   ///< in the table
 };
-constexpr std::array<Quantity, 11> kQuantities = {{{"phi", "phi"},
-                                                   {"mean_degree", "<k>"},
-                                                   {"mean_path", "<l>"},
-                                                   {"diameter", "D"},
-                                                   {"n3", "triangles"},
-                                                   {"n4", "squares"},
-                                                   {"n5", "pentagons"},
-                                                   {"n6", "hexagons"},
-                                                   {"n7", "heptagons"},
-                                                   {"n8plus", "8+ polygons"},
-                                                   {"sigma_trace", "Sigma trace"}}};
 
+std::vector<Quantity> read_quantities(store::Database& db) {
+  store::Statement st(db,
+                      "SELECT quantity, label FROM quantities WHERE x_kind IS NULL ORDER BY position");
+  std::vector<Quantity> out;
+  while (st.step()) out.push_back({st.column_text(0), st.column_text(1)});
+  return out;
+}
+
+/// One quantity of a state (state_statistics; every optional empty where it is undefined).
 struct Stat {
   double mean = 0.0;
-  std::optional<double> ci;  ///< 1.96 s / sqrt(n); none for n < 2
+  std::optional<double> ci;        ///< correlation-aware: 1.96 sqrt(2 tau) s / sqrt(n)
+  std::optional<double> ci_paper;  ///< the paper's: 1.96 s / sqrt(n)
+  std::optional<double> tau, n_eff;
+  bool reliable = false;
 };
 
-/// One row of state_summary (schemas/004_states.sql has the meaning of each column).
+/// The per-quantity columns of state_summary that the summary prints, in the CSV's order.
+constexpr std::array<const char*, 6> kStatColumns = {"mean", "ci", "ci_paper", "tau", "n_eff",
+                                                     "reliable"};
+
+/// One row of state_summary (schemas/views.sql has the meaning of each column).
 struct StateRow {
-  std::string kind;  ///< "tapped" or "compressed"
+  std::string kind;  ///< "tapped", "imported" or "compressed"
   double gamma = 0.0;
   std::int64_t state_run = 0, state_seq = 0, discard = 0, n = 0, runs = 0, first_seq = 0,
                last_seq = 0, n_capped = 0;
   std::string sweep, role;  ///< of the state's run (netan label); empty if unlabelled
-  std::array<Stat, kQuantities.size()> stats;
+  std::vector<Stat> stats;  ///< one per quantity
 };
 
 /// The columns of StateRow in its order, which is also the CSV's.
@@ -72,9 +80,11 @@ struct StateFilter {
 };
 
 std::vector<StateRow> read_states(store::Database& db, std::int64_t analysis_id,
+                                  const std::vector<Quantity>& quantities,
                                   const StateFilter& filter) {
   std::string columns = kStateColumns;
-  for (const Quantity& q : kQuantities) columns += fmt::format(", {0}_mean, {0}_ci", q.column);
+  for (const Quantity& q : quantities)
+    for (const char* c : kStatColumns) columns += fmt::format(", {}_{}", q.column, c);
   store::Statement st(db,
                       fmt::format("SELECT {} FROM state_summary WHERE analysis_id = ?"
                                   " AND (?2 IS NULL OR sweep = ?2) AND (?3 IS NULL OR role = ?3)"
@@ -96,10 +106,12 @@ std::vector<StateRow> read_states(store::Database& db, std::int64_t analysis_id,
       if (!st.column_is_null(col)) *v = st.column_text(col);
       ++col;
     }
+    r.stats.resize(quantities.size());
     for (Stat& s : r.stats) {
       s.mean = st.column_double(col++);
-      if (!st.column_is_null(col)) s.ci = st.column_double(col);
-      ++col;
+      for (std::optional<double>* v : {&s.ci, &s.ci_paper, &s.tau, &s.n_eff})
+        *v = st.column_optional_double(col++);
+      s.reliable = st.column_int(col++) != 0;
     }
     rows.push_back(std::move(r));
   }
@@ -112,9 +124,10 @@ struct Cell {
   std::variant<double, std::string> value;  ///< NaN: undefined (empty in CSV, null in JSON)
 };
 
-/// A state's row, in the order of kStateColumns, then sweep and role, then mean and CI of each
+/// A state's row, in the order of kStateColumns, then sweep and role, then kStatColumns of each
 /// quantity; its names (also of an empty row) are the CSV header.
-std::vector<Cell> state_cells(std::int64_t analysis_id, const StateRow& s) {
+std::vector<Cell> state_cells(std::int64_t analysis_id, const std::vector<Quantity>& quantities,
+                              const StateRow& s) {
   const auto number = [](std::int64_t v) { return static_cast<double>(v); };
   std::vector<Cell> row = {{"analysis_id", number(analysis_id)},
                            {"state_kind", s.kind},
@@ -129,11 +142,16 @@ std::vector<Cell> state_cells(std::int64_t analysis_id, const StateRow& s) {
                            {"n_capped", number(s.n_capped)},
                            {"sweep", s.sweep},
                            {"role", s.role}};
-  for (std::size_t q = 0; q < kQuantities.size(); ++q) {
-    const Stat& st = s.stats[q];
-    row.push_back({fmt::format("{}_mean", kQuantities[q].column), st.mean});
-    row.push_back({fmt::format("{}_ci", kQuantities[q].column),
-                   st.ci.value_or(std::numeric_limits<double>::quiet_NaN())});
+  const double undefined = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t q = 0; q < quantities.size(); ++q) {
+    const Stat st = q < s.stats.size() ? s.stats[q] : Stat{};
+    const std::string& c = quantities[q].column;
+    row.push_back({fmt::format("{}_mean", c), st.mean});
+    row.push_back({fmt::format("{}_ci", c), st.ci.value_or(undefined)});
+    row.push_back({fmt::format("{}_ci_paper", c), st.ci_paper.value_or(undefined)});
+    row.push_back({fmt::format("{}_tau", c), st.tau.value_or(undefined)});
+    row.push_back({fmt::format("{}_n_eff", c), st.n_eff.value_or(undefined)});
+    row.push_back({fmt::format("{}_reliable", c), st.reliable ? 1.0 : 0.0});
   }
   return row;
 }
@@ -150,24 +168,26 @@ std::string json_value(const Cell& c) {
 }
 
 /// A header line, then one line per state.
-void print_csv(app::Output& out, std::int64_t analysis_id, const std::vector<StateRow>& states) {
+void print_csv(app::Output& out, std::int64_t analysis_id, const std::vector<Quantity>& quantities,
+               const std::vector<StateRow>& states) {
   std::vector<std::string> header;
-  for (const Cell& c : state_cells(analysis_id, StateRow{})) header.push_back(c.name);
+  for (const Cell& c : state_cells(analysis_id, quantities, StateRow{})) header.push_back(c.name);
   out.print("{}\n", fmt::join(header, ","));
   for (const StateRow& s : states) {
     std::vector<std::string> line;
-    for (const Cell& c : state_cells(analysis_id, s)) line.push_back(csv_value(c));
+    for (const Cell& c : state_cells(analysis_id, quantities, s)) line.push_back(csv_value(c));
     out.print("{}\n", fmt::join(line, ","));
   }
 }
 
 /// An array of one object per state, with the CSV's columns as keys.
-void print_json(app::Output& out, std::int64_t analysis_id, const std::vector<StateRow>& states) {
+void print_json(app::Output& out, std::int64_t analysis_id,
+                const std::vector<Quantity>& quantities, const std::vector<StateRow>& states) {
   out.write("[");
   const char* separator = "";
   for (const StateRow& s : states) {
     std::vector<std::string> fields;
-    for (const Cell& c : state_cells(analysis_id, s))
+    for (const Cell& c : state_cells(analysis_id, quantities, s))
       fields.push_back(fmt::format("{}: {}", app::json_string(c.name), json_value(c)));
     out.print("{}\n  {{{}}}", separator, fmt::join(fields, ", "));
     separator = ",";
@@ -185,20 +205,27 @@ std::string state_name(const StateRow& s) {
                      s.runs, s.state_run);
 }
 
+/// A CI as the table shows it: "-" where it is undefined (n = 1, or a value the protocol sets).
+std::string shown(const std::optional<double>& v) {
+  return v ? fmt::format("{:.3g}", *v) : std::string("-");
+}
+
 void print_table(app::Output& out, const store::AnalysisRecord& analysis,
-                 const std::vector<StateRow>& states) {
+                 const std::vector<Quantity>& quantities, const std::vector<StateRow>& states) {
   out.print(
-      "analysis {}: {}\nmean ± 95% CI (1.96 s/sqrt(n) over the state's snapshots; successive "
-      "taps are correlated, so the true uncertainty is larger)\n",
+      "analysis {}: {}\nmean ± 95% CI allowing for the correlation of successive taps "
+      "(1.96 sqrt(2 tau) s/sqrt(n)), the paper's CI (1.96 s/sqrt(n), taps independent), the\n"
+      "integrated autocorrelation time tau and n_eff = n/(2 tau); '?': unreliable (n_eff < 40)\n",
       analysis.analysis_id, analysis.params);
   for (const StateRow& s : states) {
     const std::string label =
         s.sweep.empty() ? std::string() : fmt::format("  [sweep {}, {}]", s.sweep, s.role);
     out.print("\n{}  n = {} (seq {}..{}){}\n", state_name(s), s.n, s.first_seq, s.last_seq, label);
-    for (std::size_t q = 0; q < kQuantities.size(); ++q) {
+    for (std::size_t q = 0; q < quantities.size(); ++q) {
       const Stat& st = s.stats[q];
-      out.print("  {:<12} {:>12.6g} ± {:<10}\n", kQuantities[q].label, st.mean,
-                st.ci ? fmt::format("{:.3g}", *st.ci) : std::string("-"));
+      out.print("  {:<12} {:>12.6g} ± {:<10}{}  paper {:<10} tau {:<8} n_eff {}\n",
+                quantities[q].label, st.mean, shown(st.ci), st.ci && !st.reliable ? "?" : " ",
+                shown(st.ci_paper), shown(st.tau), shown(st.n_eff));
     }
   }
   if (states.empty()) out.print("\nno analysed snapshots after the transients\n");
@@ -215,14 +242,15 @@ int summary_command(int argc, char** argv) {
           "Usage: netan summary --db FILE [--analysis ID] [--sweep NAME] [--role ROLE]\n"
           "                     [--csv | --json]\n"
           "Per state (a tapsim run after its transient, or the packings of one requested phi\n"
-          "pooled over the compress seeds): n, mean and 95% confidence interval of phi, <k>,\n"
-          "<l>, D, polygon counts (full contact network) and the trace of Sigma: the\n"
-          "state_summary view. A run's transient is its first 500 taps unless netan transient\n"
+          "pooled over the compress seeds): n, mean, the 95% confidence interval allowing for\n"
+          "the correlation of successive taps (ci), the paper's (ci_paper), tau_int, n_eff and\n"
+          "whether the CI is reliable (n_eff >= 40), of phi, <k>, <l>, D, polygon counts (full\n"
+          "contact network) and the trace of Sigma: the state_summary view. A run's transient is its first 500 taps unless netan transient\n"
           "set another; the deposit (seq 0) is never counted. --sweep and --role select the\n"
           "states whose run netan label labelled so (a compressed state: its lowest run).\n"
           "On stdout: a table, or with --csv a header line and one line per state, or with\n"
           "--json a JSON array of one object per state with the CSV's columns as keys (an\n"
-          "undefined CI, n < 2: empty in CSV, null in JSON).\n\n",
+          "undefined CI, n < 2 or a value the protocol sets: empty in CSV, null in JSON).\n\n",
           vm))
     return 0;
   o.validate();
@@ -241,15 +269,36 @@ int summary_command(int argc, char** argv) {
     if (all.empty()) usage_error("database '{}' has no analyses: run netan analyze", o.db);
     analysis = all.back();
   }
-  const auto states = read_states(db, analysis->analysis_id, filter);
+  const auto quantities = read_quantities(db);
+  const auto states = read_states(db, analysis->analysis_id, quantities, filter);
   app::Output out("-");
   if (o.csv)
-    print_csv(out, analysis->analysis_id, states);
+    print_csv(out, analysis->analysis_id, quantities, states);
   else if (o.json)
-    print_json(out, analysis->analysis_id, states);
+    print_json(out, analysis->analysis_id, quantities, states);
   else
-    print_table(out, *analysis, states);
+    print_table(out, *analysis, quantities, states);
   out.close();
+  return 0;
+}
+
+int statistics_command(int argc, char** argv) {
+  StatisticsOptions o;
+  const po::options_description opts = o.options();
+  po::variables_map vm;
+  if (!parse_options(argc, argv, opts,
+                     "Usage: netan statistics --db FILE\n"
+                     "Recomputes the statistics of every state (the table state_statistics, which\n"
+                     "netan analyze, label, transient and merge keep up to date themselves): after\n"
+                     "rows were changed with SQL. Nothing on stdout.\n\n",
+                     vm))
+    return 0;
+  o.validate();
+  store::Database db(o.db, store::OpenMode::Update);
+  store::Transaction tx(db);
+  store::create_state_views(db);
+  store::refresh_state_statistics(db);
+  tx.commit();
   return 0;
 }
 

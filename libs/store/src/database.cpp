@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "gn/core/error.hpp"
+#include "gn/store/state_statistics.hpp"
 #include "schema_sql.hpp"
 
 namespace gn::store {
@@ -241,6 +242,10 @@ void Database::open_checked(OpenMode mode, Journal journal) {
     current = st.column_int(0) == kApplicationId ? st.column_int(1) : 0;
   }
   for (auto v = current; v < latest; ++v) exec(detail::migrations()[static_cast<std::size_t>(v)]);
+  if (current < latest) {
+    create_state_views(*this);
+    refresh_state_statistics(*this);
+  }
   {
     Statement fk(*this, "PRAGMA foreign_key_check");
     if (fk.step())

@@ -13,6 +13,7 @@
 
 #include "gn/core/error.hpp"
 #include "gn/store/run_store.hpp"
+#include "gn/store/state_statistics.hpp"
 
 namespace gn::store {
 namespace {
@@ -290,6 +291,7 @@ const std::vector<std::string_view>& merged_tables() {
   static const std::vector<std::string_view> names = [] {
     std::vector<std::string_view> v;
     for (const auto& t : kTables) v.push_back(t.name);
+    v.push_back("state_statistics");  // computed from the merged rows, not copied
     return v;
   }();
   return names;
@@ -337,6 +339,7 @@ MergeCounts merge_shards(
   target.exec(
       "DROP TABLE temp.m_run; DROP TABLE temp.m_snapshot; DROP TABLE temp.m_analysis; DROP TABLE "
       "temp.m_metric");
+  refresh_state_statistics(target);
   tx.commit();
   return counts;
 }

@@ -15,8 +15,9 @@ namespace gn::store {
 /// --init-run): the merge rewrites it, and the run's params_key, to the target's id.
 inline constexpr std::string_view kInitRunParam = "init-run";
 
-/// Every table of the schema, in the order the merge fills them (parents first). A table of
-/// the schema that is not here cannot be merged (tested).
+/// Every table of the schema, in the order the merge fills them (parents first; last the state
+/// statistics, recomputed from the merged rows). A table of the schema that is not here cannot
+/// be merged (tested).
 const std::vector<std::string_view>& merged_tables();
 
 /// What a merge added to the target.
