@@ -7,7 +7,7 @@
 #   labels.stamp      netan label: the sweep (SWEEP) and role of every run, and the transient
 #                     (the first DISCARD taps) of each measurement run
 #   data/*.csv        netan summary and the SQL of sql/ over the sweep's runs (by their labels),
-#                     all reading the state views of schemas/004_states.sql and 007_roles.sql
+#                     all reading the state views of schemas/views.sql (state_statistics)
 #   figures/*.svg|png gnuplot scripts of plots/, Fig. 2 from netan render
 #   report.html       report.py
 #
@@ -147,7 +147,7 @@ FIGURE_FILES := $(foreach p,$(PLOTS) fig2_contacts fig2_forces,$(FIG)/$(p).svg $
 $(FIG)/%.svg $(FIG)/%.png: $(CURDIR)/plots/%.gp $(CURDIR)/plots/style.gp
 	@mkdir -p $(FIG)
 	for fmt in svg png; do \
-	  gnuplot -e "data='$(DATA)'; out='$(FIG)/$*'; fmt='$$fmt'; discard=$(DISCARD)" $(CURDIR)/plots/style.gp $<; done
+	  gnuplot -e "data='$(DATA)'; out='$(FIG)/$*'; fmt='$$fmt'" $(CURDIR)/plots/style.gp $<; done
 $(foreach p,fig1_phi fig3_network fig4_polygons sigma_trace,$(FIG)/$(p).svg): $(DATA)/tapped.csv
 $(FIG)/fig5_force_networks.svg: $(DATA)/force_networks.csv
 $(FIG)/fig6_force_distribution.svg: $(DATA)/force_histograms.csv

@@ -4,9 +4,11 @@ paper's branch test as numbers (states of equal phi on the two sides of the phi 
 descriptor by descriptor). Python 3 standard library only. Also prints phi per Gamma on stdout.
 
 Three stages: load() reads the sweep from the database over one read-only connection into plain
-dataclasses (the states and their statistics are the schema's state views, selected for the
-sweep by sql/states.sql, as for every data file); analyse() runs the branch test and the
-stationarity check on them; the render functions write HTML and the stdout summary.
+dataclasses (the states, their quantities and their statistics are the schema's state views,
+schemas/views.sql, selected for the sweep by sql/states.sql, as for every data file); analyse()
+runs the branch test and the stationarity check on them; the render functions write HTML and the
+stdout summary. Every decision (the branch test's marks, the verdicts) uses the CI that allows
+for correlated taps; the paper's CI (taps independent) is shown beside it.
 
 Usage: report.py --preset P --db results.db --sweep S --states-sql sql/states.sql
                  --figures DIR -o report.html
@@ -21,14 +23,8 @@ import os
 import sqlite3
 from typing import Optional
 
-# (column stem of state_summary, name in the report). Tr Sigma as netan stores it.
-DESCRIPTORS = [
-    ("mean_degree", "⟨k⟩"), ("mean_path", "⟨l⟩"), ("diameter", "D"),
-    ("n3", "triangles"), ("n4", "squares"), ("n5", "pentagons"),
-    ("n6", "hexagons"), ("n7", "heptagons"), ("n8plus", "8+ polygons"),
-    ("sigma_trace", "Tr Σ"),
-]
-STEMS = ["phi"] + [stem for stem, _ in DESCRIPTORS]
+# The quantities of a state and their names are the schema's view `quantities`; a state's
+# values dict holds them in its order, phi first.
 
 FIGURES = [
     ("fig1_phi", "Fig. 1. Steady-state packing fraction φ (slab of height H/2 centred at the "
@@ -64,9 +60,20 @@ FROZEN_SPREAD = 1e-3
 
 @dataclasses.dataclass(frozen=True)
 class Estimate:
-    """A state's mean of one quantity and its 95% CI (0 when n = 1: no spread measured)."""
+    """A state's mean of one quantity: ci, the 95% CI allowing for correlated taps (the one that
+    decides), and ci_paper, the paper's 1.96 s/sqrt(n); None where undefined (n = 1). A constant
+    (a value the protocol sets, e.g. a requested phi) has no CI and is exact: it counts as 0 in a
+    comparison. reliable: the CI rests on n_eff >= 40 effective taps."""
     mean: float
-    ci: float
+    ci: Optional[float]
+    ci_paper: Optional[float] = None
+    n_eff: Optional[float] = None
+    reliable: bool = True
+    constant: bool = False
+
+    def bound(self):
+        """The half-width that comparisons use: the CI, 0 for a constant, None if unknown."""
+        return 0.0 if self.constant else self.ci
 
 
 @dataclasses.dataclass
@@ -82,7 +89,7 @@ class State:
     n_capped: int
     phi_min: float
     phi_max: float
-    values: dict       # stem -> Estimate
+    values: dict       # quantity -> Estimate, in the order of the schema's `quantities`
     halves: tuple = ()  # (first, second) phi Estimates, when the state has two halves
 
 
@@ -104,11 +111,14 @@ class Sweep:
     tapped: list       # State, by increasing Gamma
     compressed: list   # State, by increasing phi
     runs: list         # Run: the anneal stages in order, then by Gamma, then the references
+    labels: dict = dataclasses.field(default_factory=dict)  # quantity -> its name
 
 
 def estimate(row, stem):
-    ci = row[stem + "_ci"]
-    return Estimate(row[stem + "_mean"], 0.0 if ci is None else ci)
+    """A quantity's Estimate from a row of state_part_summary (or the states view over it)."""
+    ci, var = row[stem + "_ci"], row[stem + "_var"]
+    return Estimate(row[stem + "_mean"], ci, row[stem + "_ci_paper"], row[stem + "_n_eff"],
+                    bool(row[stem + "_reliable"]), constant=ci is None and var is not None)
 
 
 def load(db, sweep_name, states_sql):
@@ -119,9 +129,12 @@ def load(db, sweep_name, states_sql):
         con.execute("CREATE TEMP TABLE cfg AS SELECT ? AS sweep", (sweep_name,))
         with open(states_sql) as f:
             con.executescript(f.read())
+        labels = dict(con.execute("SELECT quantity, label FROM quantities WHERE x_kind IS NULL "
+                                  "ORDER BY position").fetchall())
         halves = {}
         for h in con.execute(
-                "SELECT p.state_kind, p.state_run, p.state_seq, p.part, p.phi_mean, p.phi_ci "
+                "SELECT p.state_kind, p.state_run, p.state_seq, p.part, p.phi_mean, p.phi_ci, "
+                "p.phi_ci_paper, p.phi_var, p.phi_n_eff, p.phi_reliable "
                 "FROM state_part_summary p JOIN sweep_states ss ON ss.role = p.state_kind AND "
                 "ss.state_run = p.state_run WHERE p.part > 0 AND p.analysis_id = "
                 "(SELECT max(analysis_id) FROM analyses) ORDER BY p.part"):
@@ -134,7 +147,7 @@ def load(db, sweep_name, states_sql):
                 kind=r["role"], run=r["state_run"], seq=r["state_seq"], gamma=r["gamma"],
                 n=r["n"], runs=r["runs"], discard=r["discard"], n_capped=int(r["n_capped"]),
                 phi_min=r["phi_min"], phi_max=r["phi_max"],
-                values={stem: estimate(r, stem) for stem in STEMS},
+                values={stem: estimate(r, stem) for stem in labels},
                 halves=tuple(halves.get(key, ())) if len(halves.get(key, ())) == 2 else ()))
         listed = con.execute(
             "SELECT * FROM sel ORDER BY CASE role WHEN 'anneal' THEN 0 WHEN 'measurement' THEN 1 "
@@ -158,26 +171,33 @@ def load(db, sweep_name, states_sql):
                             phi_j=row["phi_j"], params=params))
     finally:
         con.close()
-    return Sweep(db=db, tapped=states["tapped"], compressed=states["compressed"], runs=runs)
+    return Sweep(db=db, tapped=states["tapped"], compressed=states["compressed"], runs=runs,
+                 labels=labels)
 
 
 # ---- analysis -----------------------------------------------------------------------------------
 
 @dataclasses.dataclass(frozen=True)
 class Cell:
-    """One descriptor of a comparison: a against b, (b - a)/|a|, and whether the CIs separate."""
+    """One descriptor of a comparison: a against b, (b - a)/|a|, and whether the CIs separate:
+    'sep' (they do, both reliable), 'unsure' (they do, but a CI is unreliable), 'ovl' (they
+    overlap) or 'none' (a CI is undefined)."""
     name: str
     a: Estimate
     b: Estimate
     rel: float
-    separate: bool
+    verdict: str
+
+    @property
+    def separate(self):
+        return self.verdict == "sep"
 
 
 @dataclasses.dataclass
 class Comparison:
     label: str
     how: str
-    cells: list        # Cell: phi first, then DESCRIPTORS
+    cells: list        # Cell: phi first, then the other quantities of the state
 
 
 @dataclasses.dataclass(frozen=True)
@@ -219,39 +239,55 @@ def partner(phi, high):
 
 
 def mix(weighted, stem):
-    """Weighted mean and CI (CIs mixed linearly, a conservative bound for interpolation)."""
-    return Estimate(sum(w * s.values[stem].mean for s, w in weighted),
-                    sum(w * s.values[stem].ci for s, w in weighted))
+    """Weighted mean and CIs (mixed linearly, a conservative bound for interpolation); a CI is
+    None if any state's is, reliable only if every state's is."""
+    parts = [(s.values[stem], w) for s, w in weighted]
+    bounds = [e.bound() for e, _ in parts]
+    papers = [0.0 if e.constant else e.ci_paper for e, _ in parts]
+    return Estimate(sum(w * e.mean for e, w in parts),
+                    None if None in bounds else sum(w * b for (_, w), b in zip(parts, bounds)),
+                    None if None in papers else sum(w * b for (_, w), b in zip(parts, papers)),
+                    reliable=all(e.reliable for e, _ in parts),
+                    constant=all(e.constant for e, _ in parts))
 
 
-def compare(state, weighted):
+def verdict(a, b):
+    """Whether two estimates' CIs separate ('sep', 'unsure' with an unreliable CI), overlap
+    ('ovl'), or cannot be compared ('none': a CI is undefined)."""
+    if a.bound() is None or b.bound() is None:
+        return "none"
+    if abs(b.mean - a.mean) <= a.bound() + b.bound():
+        return "ovl"
+    return "sep" if a.reliable and b.reliable else "unsure"
+
+
+def compare(state, weighted, labels):
     """phi and every descriptor of `state` against the weighted mix of other states."""
     cells = []
-    for stem, name in [("phi", "φ")] + DESCRIPTORS:
+    for stem in state.values:
         a, b = state.values[stem], mix(weighted, stem)
         rel = (b.mean - a.mean) / abs(a.mean) if a.mean else float("nan")
-        cells.append(Cell(name, a, b, rel, abs(b.mean - a.mean) > a.ci + b.ci))
+        cells.append(Cell(labels.get(stem, stem), a, b, rel, verdict(a, b)))
     return cells
 
 
-def key_test(states, m):
+def key_test(states, m, labels):
     """Each low-Gamma state against the high-Gamma branch at its phi."""
     rows = []
     for s in states[:m]:
         weighted, how = partner(s.values["phi"].mean, states[m + 1:])
-        rows.append(Comparison(f"Γ = {s.gamma:g}", how, compare(s, weighted)))
+        rows.append(Comparison(f"Γ = {s.gamma:g}", how, compare(s, weighted, labels)))
     return rows
 
 
-def equal_phi_pairs(states):
+def equal_phi_pairs(states, labels):
     """Every pair of tapped states at different Gamma whose phi CIs overlap."""
     rows = []
     for i, s in enumerate(states):
         for t in states[i + 1:]:
-            a, b = s.values["phi"], t.values["phi"]
-            if abs(b.mean - a.mean) <= a.ci + b.ci:
+            if verdict(s.values["phi"], t.values["phi"]) == "ovl":
                 rows.append(Comparison(f"Γ = {s.gamma:g} vs {t.gamma:g}", "",
-                                       compare(s, [(t, 1.0)])))
+                                       compare(s, [(t, 1.0)], labels)))
     return rows
 
 
@@ -259,13 +295,18 @@ def stationarity(state):
     """Whether a tapped state's kept taps look like a steady state: 'frozen' when phi moves by
     less than FROZEN_SPREAD over them (the taps are too weak, the state is its start packing, not
     a steady state), 'drifting' when the means of the first and second half differ by more than
-    the sum of their 95% CIs, else 'steady'. None for a state too short to split (n < 4)."""
+    the sum of their 95% CIs (each allowing for correlated taps with the whole state's tau), else
+    'steady'; with '?' when that CI is unreliable. None for a state too short to split (n < 4)."""
     if state.n < 4 or len(state.halves) != 2:
         return None
     first, second = state.halves
     spread = state.phi_max - state.phi_min
-    status = ("frozen" if spread < FROZEN_SPREAD else
-              "drifting" if abs(second.mean - first.mean) > first.ci + second.ci else "steady")
+    if spread < FROZEN_SPREAD:
+        status = "frozen"
+    else:
+        v = verdict(first, second)
+        status = ("drifting" if v in ("sep", "unsure") else "steady") + \
+            ("?" if v in ("unsure", "none") or not first.reliable else "")
     return Check(status, second.mean - first.mean, spread, state.n_capped)
 
 
@@ -280,15 +321,28 @@ def tap_rate(runs):
 def analyse(sweep):
     m = phi_minimum(sweep.tapped)
     checks = {s.run: c for s in sweep.tapped if (c := stationarity(s)) is not None}
-    return Analysis(minimum=m, key_test=key_test(sweep.tapped, m) if m is not None else [],
-                    pairs=equal_phi_pairs(sweep.tapped), checks=checks,
+    labels = {"phi": "φ", **{k: v for k, v in sweep.labels.items() if k != "phi"}}
+    return Analysis(minimum=m,
+                    key_test=key_test(sweep.tapped, m, labels) if m is not None else [],
+                    pairs=equal_phi_pairs(sweep.tapped, labels), checks=checks,
                     rate=tap_rate(sweep.runs))
 
 
 # ---- rendering ----------------------------------------------------------------------------------
 
 def fmt(e, digits=4):
-    return f"{e.mean:.{digits}g} ± {e.ci:.2g}"
+    """mean ± CI (the correlation-aware one; '?' when unreliable, '—' when undefined); a
+    constant without a CI."""
+    if e.constant:
+        return f"{e.mean:.{digits}g}"
+    if e.ci is None:
+        return f"{e.mean:.{digits}g} ± —"
+    return f"{e.mean:.{digits}g} ± {e.ci:.2g}{'' if e.reliable else '?'}"
+
+
+def fmt_paper(e):
+    """The paper's CI of an estimate, as the state tables show it beside the other."""
+    return "—" if e.ci_paper is None else f"{e.ci_paper:.2g}"
 
 
 def comparison_table(rows, first):
@@ -298,8 +352,8 @@ def comparison_table(rows, first):
     body = []
     for row in rows:
         tds = "".join(
-            f'<td class="{"sep" if c.separate else "ovl"}">{c.rel:+.1%}<br><small>'
-            f'{c.a.mean:.4g}±{c.a.ci:.2g} vs {c.b.mean:.4g}±{c.b.ci:.2g}</small></td>'
+            f'<td class="{c.verdict}">{c.rel:+.1%}<br><small>'
+            f'{html.escape(fmt(c.a))} vs {html.escape(fmt(c.b))}</small></td>'
             for c in row.cells)
         body.append(f"<tr><td>{html.escape(row.label)}<br><small>{html.escape(row.how)}</small>"
                     f"</td>{tds}</tr>")
@@ -335,29 +389,38 @@ def figure_html(figures, name, caption):
             f"<figcaption>{html.escape(caption)}</figcaption></figure>")
 
 
-def state_table(states, title, checks=None):
+def state_table(states, title, labels, checks=None):
+    """One row per state: n, phi with both CIs, tau and n_eff of phi, then every descriptor as
+    mean ± correlation-aware CI over the paper's CI."""
     tapped = checks is not None
-    head = "".join(f"<th>{html.escape(n)}</th>" for _, n in DESCRIPTORS)
+    descriptors = [(q, n) for q, n in labels.items() if q != "phi"]
+    head = "".join(f"<th>{html.escape(n)}</th>" for _, n in descriptors)
     if tapped:
         head += "<th>φ: 2nd − 1st half</th><th>φ range</th><th>status</th><th>capped</th>"
     rows = []
     for s in states:
-        cells = "".join(f"<td>{fmt(s.values[c])}</td>" for c, _ in DESCRIPTORS)
+        cells = "".join(f"<td>{html.escape(fmt(s.values[c]))}<br><small>paper ± "
+                        f"{fmt_paper(s.values[c])}</small></td>" for c, _ in descriptors)
         if tapped:
             c = checks.get(s.run)
             cells += (f"<td>{c.drift:+.2g}</td><td>{c.spread:.2g}</td><td>{c.status}</td>"
                       f"<td>{c.capped}</td>" if c else "<td></td>" * 3 + f"<td>{s.n_capped}</td>")
         key = f"{s.gamma:g}" if tapped else f"{s.seq}"
-        rows.append(f"<tr><td>{key}</td><td>{s.n}</td><td>{fmt(s.values['phi'], digits=5)}</td>"
-                    f"{cells}</tr>")
+        phi = s.values["phi"]
+        n_eff = "—" if phi.n_eff is None else f"{phi.n_eff:.0f}"
+        rows.append(f"<tr><td>{key}</td><td>{s.n}</td><td>{html.escape(fmt(phi, digits=5))}</td>"
+                    f"<td>{fmt_paper(phi)}</td><td>{n_eff}</td>{cells}</tr>")
     return (f"<h2>{title}</h2><table><tr><th>{'Γ' if tapped else 'requested φ no.'}</th>"
-            f"<th>n</th><th>φ</th>{head}</tr>{''.join(rows)}</table>")
+            f"<th>n</th><th>φ ± CI</th><th>φ: paper's CI</th><th>φ: n_eff</th>{head}</tr>"
+            f"{''.join(rows)}</table>")
 
 
 LEGEND = ("A cell is the relative difference (second − first)/|first|; <span class=\"sep\">"
-          "green</span>: the two 95% CIs do not overlap (the descriptor tells the states apart), "
-          "<span class=\"ovl\">grey</span>: they overlap. The φ column checks the pairing: it "
-          "should overlap.")
+          "green</span>: the two 95% CIs that allow for correlated taps do not overlap (the "
+          "descriptor tells the states apart), <span class=\"unsure\">amber</span>: they do not "
+          "overlap but a CI is unreliable (fewer than 40 effective taps), <span class=\"ovl\">"
+          "grey</span>: they overlap, white: a CI is undefined (one packing). The φ column checks "
+          "the pairing: it should overlap.")
 
 
 def key_test_html(sweep, analysis):
@@ -393,6 +456,9 @@ def capped_note(states):
 def stationarity_note(states, checks):
     bad = [(s.gamma, checks[s.run].status) for s in states
            if s.run in checks and checks[s.run].status != "steady"]
+    if bad and all(st == "steady?" for _, st in bad):
+        return ("<p>Every tapped state passes the stationarity check, but with CIs that are "
+                "unreliable (fewer than 40 effective taps: '?' in the table below).</p>")
     if not bad:
         return "<p>Every tapped state passes the stationarity check (table below).</p>"
     listed = ", ".join(f"Γ = {g:g} ({st})" for g, st in bad)
@@ -401,13 +467,19 @@ def stationarity_note(states, checks):
             "weak to rearrange the packing, so its φ is that of its start packing (the anneal's "
             "end), not of a steady state of that Γ (contacts may still open and close: compare "
             "the polygon counts); <em>drifting</em>: the first and second half "
-            "of the kept taps differ by more than their 95% CIs. Conclusions from these states "
-            "(the minimum, the pairs) are about the protocol, not the steady states.</p>")
+            "of the kept taps differ by more than their 95% CIs (allowing for correlated taps); "
+            "a '?' marks a verdict drawn with an unreliable CI (fewer than 40 effective taps). "
+            "Conclusions from these states (the minimum, the pairs) are about the protocol, not "
+            "the steady states.</p>")
+
+
+MARKS = {"sep": "*", "unsure": "?", "ovl": "", "none": ""}
 
 
 def comparison_line(row, names=None):
-    """One comparison as text: each descriptor's (b - a)/|a|, * where the 95% CIs separate."""
-    return ", ".join(f"{c.name} {c.rel:+.1%}{'*' if c.separate else ''}" for c in row.cells
+    """One comparison as text: each descriptor's (b - a)/|a|, * where the 95% CIs separate, ?
+    where they do but a CI is unreliable."""
+    return ", ".join(f"{c.name} {c.rel:+.1%}{MARKS[c.verdict]}" for c in row.cells
                      if c.name != "φ" and (names is None or c.name in names))
 
 
@@ -416,18 +488,22 @@ def stdout_summary(preset, sweep, analysis):
     the README's headline), then phi per Gamma, then the secondary equal-phi pairs."""
     discards = sorted({s.discard for s in sweep.tapped})
     lines = [f"{preset}: the branch test (each state below the phi minimum against the high-Gamma "
-             "branch interpolated at its phi; * = 95% CIs separate)"]
+             "branch interpolated at its phi; * = 95% CIs separate, ? = they do but a CI is "
+             "unreliable; CIs allow for correlated taps)"]
     if analysis.minimum is None:
         lines.append("  no interior minimum of phi in this sweep: no branches to compare")
     for row in analysis.key_test:
         lines.append(f"  {row.label} vs {row.how}: {comparison_line(row)}")
     lines.append(f"phi per Gamma (taps after the first "
-                 f"{' / '.join(str(d) for d in discards)}; mean ± 95% CI)")
+                 f"{' / '.join(str(d) for d in discards)}; mean ± 95% CI allowing for correlated "
+                 "taps, the paper's CI, n_eff)")
     for i, s in enumerate(sweep.tapped):
         mark = "  <- minimum" if i == analysis.minimum else ""
         c = analysis.checks.get(s.run)
-        lines.append(f"  Gamma {s.gamma:6g}  n {s.n:4d}  phi {fmt(s.values['phi'], digits=5)}  "
-                     f"{c.status if c else ''}{mark}"
+        phi = s.values["phi"]
+        n_eff = "—" if phi.n_eff is None else f"{phi.n_eff:.0f}"
+        lines.append(f"  Gamma {s.gamma:6g}  n {s.n:4d}  phi {fmt(phi, digits=5)}  paper ± "
+                     f"{fmt_paper(phi)}  n_eff {n_eff}  {c.status if c else ''}{mark}"
                      + (f"  (relaxation capped in {s.n_capped} kept taps)" if s.n_capped else ""))
     if analysis.pairs:
         lines.append("secondary pairs (two tapped states whose phi CIs overlap, anywhere in the "
@@ -450,7 +526,8 @@ def report_html(preset, sweep, analysis, figures):
              "table{border-collapse:collapse;font-size:85%;margin:1em 0}"
              "td,th{border:1px solid #ccc;padding:3px 6px;text-align:right}"
              "figure{margin:2em 0}img{max-width:100%}figcaption{font-size:90%;color:#333}"
-             ".sep{background:#c8f0c8}.ovl{background:#eee}.warn{background:#fff3cd;padding:.5em}")
+             ".sep{background:#c8f0c8}.unsure{background:#fde2b0}.ovl{background:#eee}"
+             ".warn{background:#fff3cd;padding:.5em}")
     parts = [
         f"<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>granular-networks: "
         f"{preset}</title><style>{style}</style></head><body>",
@@ -458,17 +535,22 @@ def report_html(preset, sweep, analysis, figures):
         f"<p>Generated {datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M} UTC from "
         f"<code>{html.escape(os.path.abspath(sweep.db))}</code>. Steady state: the taps after the "
         f"first {discards} of each measurement run; a compressed state pools the packings of one "
-        "requested φ over the compress seeds. Mean ± 95% confidence interval (1.96 s/√n over the "
-        "state's snapshots, which are correlated from tap to tap: the true uncertainty is "
-        "larger).</p>",
+        "requested φ over the compress seeds. Mean ± 95% confidence interval allowing for the "
+        "correlation of successive taps: 1.96 √(2τ) s/√n over the state's n snapshots, with τ "
+        "their integrated autocorrelation time (Sokal's automatic window) and n_eff = n/(2τ) "
+        "effective independent taps; '?' marks a CI from fewer than 40 (τ itself then uncertain "
+        "by more than ±50%), '—' none (one packing). This CI decides the branch test and the "
+        "verdicts and is the figures' error bars; the paper's CI, 1.96 s/√n (taps taken as "
+        "independent), is shown beside it. A value the protocol sets (a requested φ) has no "
+        "CI.</p>",
         tap_model(sweep.runs),
         "<h2>The branch test: equal φ on the two sides of the minimum</h2>",
         key_test_html(sweep, analysis),
         stationarity_note(sweep.tapped, analysis.checks), capped_note(sweep.tapped),
-        state_table(sweep.tapped, "Tapped states", analysis.checks),
+        state_table(sweep.tapped, "Tapped states", sweep.labels, analysis.checks),
     ]
     if sweep.compressed:
-        parts.append(state_table(sweep.compressed, "Compressed states"))
+        parts.append(state_table(sweep.compressed, "Compressed states", sweep.labels))
         for r in sweep.runs:
             if r.role == "reference":
                 phi_j = "none (not jammed)" if r.phi_j is None else f"{r.phi_j:.4f}"

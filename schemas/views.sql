@@ -19,7 +19,8 @@
 --     sample variance, the paper's 95% CI 1.96 s/sqrt(n) (ci_paper), the integrated
 --     autocorrelation time tau (Sokal's automatic window), n_eff = n / (2 tau) and the 95% CI that
 --     allows for the correlation of successive taps, 1.96 sqrt(2 tau) s/sqrt(n) (ci), reliable
---     when n_eff >= 40 (below that tau itself is uncertain by more than +-50%). ci decides.
+--     when n_eff >= 40 (below that tau itself is uncertain by more than +-50%). ci decides. The
+--     packings of a compressed state come from independent runs: tau = 1/2, both CIs agree.
 
 DROP VIEW IF EXISTS state_summary;
 DROP VIEW IF EXISTS state_part_summary;

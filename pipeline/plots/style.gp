@@ -1,5 +1,5 @@
 # Shared by every figure. The Makefile sets data (the data directory), out (the output path
-# without extension), fmt ('svg' or 'png') and discard; a figure sets W and H and runs @TERM.
+# without extension) and fmt ('svg' or 'png'); a figure sets W and H and runs @TERM.
 set encoding utf8
 set datafile separator ','
 set datafile columnheaders
@@ -12,7 +12,10 @@ set bars small
 
 tapped = data.'/tapped.csv'        # sql/tapped.sql: one row per tapped state, increasing Gamma
 mean(q) = column(q.'_mean')
-ci(q) = column(q.'_ci')
+# Error bars are the correlation-aware 95% CI (the data files' ci; the paper's is ci_paper). An
+# undefined CI (one packing, or a value the protocol sets) is an empty field: no bar.
+nobar(v) = (v == v ? v : 0)
+ci(q) = nobar(column(q.'_ci'))
 
 # States of a long-form CSV (role,k,label,...): the k of a role present in it ("0 1 3"; a state
 # can be missing, e.g. P(f_n) of a packing without forces), and the legend of one.

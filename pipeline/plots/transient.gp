@@ -1,9 +1,11 @@
 # The transient: phi after every tap of the annealing chain and of every measurement run; the
-# measurement runs are averaged after the first `discard` taps (dashed line).
+# measurement runs are averaged after their transient (dashed line; the database's discard of
+# the first measurement run, sql/phi_per_tap.sql).
 W = 1300; H = 520; @TERM
 f = data.'/phi_per_tap.csv'
 KA = ks(f, 'anneal'); KT = ks(f, 'measurement')
 gam(role, k) = system(sprintf("awk -F, '$1 == \"%s\" && $2 == %d { print $4; exit }' %s", role, k, f))
+discard = int(system(sprintf("awk -F, '$1 == \"measurement\" { print $8; exit }' %s", f)))
 set multiplot layout 1,2 title 'Packing fraction after every tap'
 set xlabel 'taps since the annealing chain started'; set ylabel 'φ'
 set title '(a) annealing chain (each stage from the end of the one before)'

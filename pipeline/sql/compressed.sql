@@ -1,3 +1,3 @@
 -- The report's compressed states by increasing phi: the packings of one requested phi pooled
--- over the compress seeds, with the statistics of state_summary (schemas/004_states.sql).
+-- over the compress seeds, with the statistics of state_summary (schemas/views.sql).
 SELECT * FROM states WHERE role = 'compressed' ORDER BY k;

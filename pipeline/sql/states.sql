@@ -1,7 +1,7 @@
 -- Read before every figure query (pipeline/preset.mk) and by report.py: the sweep's states as
--- temp views over the schema's state views (schemas/004_states.sql defines a state, its
--- transient and its statistics, schemas/007_roles.sql a run's sweep and role; nothing here
--- redefines them). Input: temp table cfg (sweep, fig2_gamma). The database is opened read-only.
+-- temp views over the schema's state views (schemas/views.sql defines a state, its transient,
+-- its quantities and, with the table state_statistics, its statistics; nothing here redefines
+-- them). Input: temp table cfg (sweep, fig2_gamma). The database is opened read-only.
 -- Metrics of the most recent analysis, as netan summary uses by default.
 
 -- The runs of the sweep (netan label): role 'anneal' (with its stage), 'measurement' or

@@ -187,6 +187,19 @@ TEST(Edges, ShortSeriesIsUnreliable) {
   EXPECT_FALSE(e.reliable);
 }
 
+// Independent values (one packing per seed): tau is 1/2 by construction, not estimated, so both
+// CIs are the same and the CI counts as reliable even for a handful of seeds.
+TEST(Independent, BothCisAgree) {
+  const std::vector<double> x = {3.1, 2.7, 3.4, 2.9, 3.3};
+  const MeanEstimate e = estimate_mean_of_independent(x);
+  ASSERT_TRUE(e.ci && e.ci_paper);
+  EXPECT_DOUBLE_EQ(*e.ci, *e.ci_paper);
+  EXPECT_DOUBLE_EQ(*e.n_eff, 5.0);
+  EXPECT_TRUE(e.reliable);
+  // var = 0.085 (by hand: deviations 0.02, -0.38, 0.32, -0.18, 0.22 about 3.08, squares 0.34 / 4)
+  EXPECT_NEAR(*e.ci_paper, 1.96 * std::sqrt(0.085 / 5.0), 1e-12);
+}
+
 // A part of a series (a half, for the stationarity check) takes the whole series' tau: its CI
 // is its own paper CI times sqrt(2 tau of the whole).
 TEST(Parts, AHalfUsesTheWholeSeriesTau) {

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""pipeline_tiny's check that every consumer shows the same states: per state, n, mean and 95% CI
-in report.html (as displayed), netan summary --csv (data/summary_all.csv) and the SQL data files
+"""pipeline_tiny's check that every consumer shows the same states: per state, n, mean and both
+95% CIs (the correlation-aware one with tau, n_eff and its reliability, and the paper's) in
+report.html (as displayed), netan summary --csv (data/summary_all.csv) and the SQL data files
 (data/tapped.csv, data/compressed.csv; the state's n in the figure data), the compressed seeds
-pooled alike, and the report's phi of each tapped state recomputed here from the raw snapshots.
+pooled alike, and the report's phi of each tapped state recomputed here from the raw snapshots
+(mean, the paper's CI, and tau by Sokal's window written out again below).
 Usage: tiny_states_check.py OUT_DIR DISCARD N_SEEDS   (exit 1 with one line per failure)"""
 import csv
 import html
@@ -12,9 +14,8 @@ import re
 import sqlite3
 import sys
 
-STEMS = ["phi", "mean_degree", "mean_path", "diameter", "n3", "n4", "n5", "n6", "n7", "n8plus",
-         "sigma_trace"]
 failures = []
+COLUMNS = ("mean", "ci", "ci_paper", "tau", "n_eff", "reliable")
 
 
 def fail(msg):
@@ -37,6 +38,31 @@ def shown(value, digits):
     return float(f"{float(value or 0):.{digits}g}")
 
 
+def displayed(row, stem, digits):
+    """What report.fmt shows for a quantity of a state's netan summary row."""
+    mean = f"{float(row[stem + '_mean']):.{digits}g}"
+    if row[stem + "_ci"] in ("", None):
+        return mean if row[stem + "_ci_paper"] in ("", None) and int(row["n"]) > 1 else \
+            f"{mean} ± —"
+    mark = "" if float(row[stem + "_reliable"]) else "?"
+    return f"{mean} ± {float(row[stem + '_ci']):.2g}{mark}"
+
+
+def sokal_tau(x, c=5.0):
+    """tau_int by Sokal's automatic window, floored at 1/2 (as libs/core mean_estimate)."""
+    n = len(x)
+    m = sum(x) / n
+    d = [v - m for v in x]
+    c0 = sum(v * v for v in d) / n
+    tau, largest = 0.5, 0.5
+    for w in range(1, n // 2 + 1):
+        tau += sum(d[i] * d[i + w] for i in range(n - w)) / n / c0
+        largest = max(largest, tau)
+        if w >= c * tau:
+            return max(tau, 0.5)
+    return largest
+
+
 def table_rows(page, title):
     """The cells of each row of the report's table headed `title`."""
     m = re.search(f"<h2>{title}</h2><table>(.*?)</table>", page, re.S)
@@ -49,6 +75,9 @@ def table_rows(page, title):
 
 def main(out, discard, n_seeds):
     data = os.path.join(out, "data")
+    con = sqlite3.connect(f"file:{os.path.join(out, 'results.db')}?mode=ro", uri=True)
+    stems = [q for (q,) in con.execute("SELECT quantity FROM quantities WHERE x_kind IS NULL "
+                                       "ORDER BY position")]
     netan = {(r["state_kind"], r["state_run"], r["state_seq"]): r
              for r in read(os.path.join(data, "summary_all.csv"))}
     sql = {kind: read(os.path.join(data, f"{kind}.csv")) for kind in ("tapped", "compressed")}
@@ -59,8 +88,8 @@ def main(out, discard, n_seeds):
             if key not in netan:
                 fail(f"{kind}.csv state {key} is not in netan summary")
                 continue
-            for col in ["n", "runs", "first_seq", "last_seq"] + [f"{s}_{x}" for s in STEMS
-                                                                  for x in ("mean", "ci")]:
+            for col in ["n", "runs", "first_seq", "last_seq"] + [f"{s}_{x}" for s in stems
+                                                                  for x in COLUMNS]:
                 if not close(r[col], netan[key][col]):
                     fail(f"state {key} {col}: {kind}.csv {r[col]}, netan {netan[key][col]}")
     # Pooling: each compressed state pools one packing per seed, in every consumer.
@@ -73,6 +102,10 @@ def main(out, discard, n_seeds):
         for r in read(os.path.join(data, f"{name}.csv")):
             if name == "force_networks" and r["q"] != "l":
                 continue
+            # Both CIs in every figure data file, the correlation-aware one never narrower.
+            if r["ci"] not in ("", None) and float(r["ci"]) < float(r["ci_paper"]) * (1 - 1e-12):
+                fail(f"{name}.csv {r['role']} {r['k']} x {r['x']}: ci {r['ci']} < paper's "
+                     f"{r['ci_paper']}")
             if r["n"] != by_role_k[(r["role"], r["k"])]["n"]:
                 fail(f"{name}.csv {r['role']} {r['k']}: n {r['n']}, the state has "
                      f"{by_role_k[(r['role'], r['k'])]['n']}")
@@ -88,22 +121,31 @@ def main(out, discard, n_seeds):
             s = netan[(r["state_kind"], r["state_run"], r["state_seq"])]
             if float(row[0]) != float(s[key_col]) or int(row[1]) != int(s["n"]):
                 fail(f"report.html '{title}' row {row[:2]}: want {s[key_col]}, n {s['n']}")
-            for stem, cell, digits in zip(STEMS, row[2:2 + len(STEMS)], [5] + [4] * 10):
-                mean, ci = (float(x) for x in cell.split(" ± "))
-                if (mean, ci) != (shown(s[stem + "_mean"], digits), shown(s[stem + "_ci"], 2)):
-                    fail(f"report.html '{title}' {row[0]} {stem}: {cell}, netan "
-                         f"{s[stem + '_mean']} ± {s[stem + '_ci']}")
-    # phi of each tapped state from the raw snapshots, by hand: seq > DISCARD.
-    con = sqlite3.connect(f"file:{os.path.join(out, 'results.db')}?mode=ro", uri=True)
+            # Columns: key, n, phi, phi's paper CI, phi's n_eff, then the other quantities, each
+            # "mean ± ci<br><small>paper ± ci_paper</small>".
+            paper = "—" if s["phi_ci_paper"] in ("", None) else f"{float(s['phi_ci_paper']):.2g}"
+            n_eff = "—" if s["phi_n_eff"] in ("", None) else f"{float(s['phi_n_eff']):.0f}"
+            if row[2:5] != [displayed(s, "phi", 5), paper, n_eff]:
+                fail(f"report.html '{title}' {row[0]} phi: {row[2:5]}, netan "
+                     f"{[displayed(s, 'phi', 5), paper, n_eff]}")
+            for stem, cell in zip(stems[1:], row[5:]):
+                paper = ("—" if s[stem + "_ci_paper"] in ("", None)
+                         else f"{float(s[stem + '_ci_paper']):.2g}")
+                want = f"{displayed(s, stem, 4)}<br><small>paper ± {paper}</small>"
+                if cell != want:
+                    fail(f"report.html '{title}' {row[0]} {stem}: {cell}, netan {want}")
+    # phi of each tapped state from the raw snapshots, by hand: seq > DISCARD, in tap order.
     for row, r in zip(table_rows(page, "Tapped states"), sql["tapped"]):
-        phis = [p for (p,) in con.execute("SELECT phi FROM snapshots WHERE run_id = ? AND seq > ?",
-                                          (int(r["state_run"]), discard))]
+        phis = [p for (p,) in con.execute("SELECT phi FROM snapshots WHERE run_id = ? AND seq > ? "
+                                          "ORDER BY seq", (int(r["state_run"]), discard))]
         n = len(phis)
         mean = sum(phis) / n
-        ci = 1.96 * math.sqrt(sum((p - mean) ** 2 for p in phis) / (n - 1) / n)
-        if row[2] != f"{mean:.5g} ± {ci:.2g}" or int(row[1]) != n:
-            fail(f"report.html Gamma {row[0]}: phi {row[2]} (n {row[1]}), from the snapshots "
-                 f"{mean:.5g} ± {ci:.2g} (n {n})")
+        paper = 1.96 * math.sqrt(sum((p - mean) ** 2 for p in phis) / (n - 1) / n)
+        ci = paper * math.sqrt(2 * sokal_tau(phis))
+        mark = "?" if n / (2 * sokal_tau(phis)) < 40 else ""
+        if row[2:4] != [f"{mean:.5g} ± {ci:.2g}{mark}", f"{paper:.2g}"] or int(row[1]) != n:
+            fail(f"report.html Gamma {row[0]}: phi {row[2:4]} (n {row[1]}), from the snapshots "
+                 f"{mean:.5g} ± {ci:.2g}{mark}, paper {paper:.2g} (n {n})")
     con.close()
     for msg in failures:
         print(f"tiny_states_check: {msg}", file=sys.stderr)

@@ -99,6 +99,14 @@ MeanEstimate estimate_mean(std::span<const double> x) {
   return e;
 }
 
+MeanEstimate estimate_mean_of_independent(std::span<const double> x) {
+  MeanEstimate e = moments(x);
+  if (!e.ci_paper) return e;
+  apply_tau(e, 0.5);
+  e.reliable = true;
+  return e;
+}
+
 MeanEstimate estimate_mean(std::span<const double> x, const MeanEstimate& whole) {
   MeanEstimate e = moments(x);
   if (!e.ci_paper || !whole.tau) return e;

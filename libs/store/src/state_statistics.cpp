@@ -55,8 +55,12 @@ void insert(Statement& ins, const SeriesKey& k, int part, const stats::MeanEstim
 }
 
 /// The whole series and its halves (the first n/2 values, then the rest), as state_parts splits.
+/// A compressed state's packings come from independent runs (one per seed): tau is 1/2, not
+/// estimated from an order that means nothing.
 void store_series(Statement& ins, const SeriesKey& k, const std::vector<double>& values) {
-  const stats::MeanEstimate whole = stats::estimate_mean(values);
+  const stats::MeanEstimate whole = k.state_kind == "compressed"
+                                        ? stats::estimate_mean_of_independent(values)
+                                        : stats::estimate_mean(values);
   insert(ins, k, 0, whole);
   const std::size_t half = values.size() / 2;
   if (half == 0) return;

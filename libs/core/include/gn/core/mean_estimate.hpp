@@ -57,6 +57,10 @@ struct MeanEstimate {
 /// The mean of `x` with both CIs, tau_int estimated from `x` itself.
 MeanEstimate estimate_mean(std::span<const double> x);
 
+/// The mean of values known to be independent (e.g. one packing per seed, pooled over runs):
+/// tau = 1/2 exactly, so both CIs agree; reliable whenever the CI is defined.
+MeanEstimate estimate_mean_of_independent(std::span<const double> x);
+
 /// The mean of `x` with both CIs, tau_int taken from `whole`: the estimate of the series that `x`
 /// is a part of (e.g. one half of a state's taps, for a stationarity check): tau is a property of
 /// the state, and the whole series estimates it better than a half. Reliable when `whole` is.
