@@ -196,8 +196,8 @@ TEST(Independent, BothCisAgree) {
   EXPECT_DOUBLE_EQ(*e.ci, *e.ci_paper);
   EXPECT_DOUBLE_EQ(*e.n_eff, 5.0);
   EXPECT_TRUE(e.reliable);
-  // var = 0.085 (by hand: deviations 0.02, -0.38, 0.32, -0.18, 0.22 about 3.08, squares 0.34 / 4)
-  EXPECT_NEAR(*e.ci_paper, 1.96 * std::sqrt(0.085 / 5.0), 1e-12);
+  // var = 0.082 (by hand: deviations 0.02, -0.38, 0.32, -0.18, 0.22 about 3.08; squares 0.328 / 4)
+  EXPECT_NEAR(*e.ci_paper, 1.96 * std::sqrt(0.082 / 5.0), 1e-12);
 }
 
 // A part of a series (a half, for the stationarity check) takes the whole series' tau: its CI
