@@ -12,6 +12,7 @@
 #include "gn/app/main_wrapper.hpp"
 #include "gn/app/state_rows.hpp"
 #include "gn/core/error.hpp"
+#include "gn/core/mean_estimate.hpp"
 #include "gn/dem/contact_summary.hpp"
 #include "gn/dem/packing_fraction.hpp"
 #include "gn/store/run_store.hpp"
@@ -110,14 +111,12 @@ int relax_check_main(int argc, char** argv) {
   }
   if (phis.size() < 2)
     gn::usage_error("run {} has fewer than two snapshots after --discard", run_id);
-  double mean = 0, var = 0;
-  for (double p : phis) mean += p;
-  mean /= static_cast<double>(phis.size());
-  for (double p : phis) var += (p - mean) * (p - mean);
-  var /= static_cast<double>(phis.size() - 1);
-  const double ci = 1.96 * std::sqrt(var / static_cast<double>(phis.size()));
-  fmt::print("run {} (Gamma {}), {} snapshots; phi = {:.4f} +- {:.4f} (95% CI of the mean)\n",
-             run_id, config.tap.gamma, phis.size(), mean, ci);
+  const gn::stats::MeanEstimate phi = gn::stats::estimate_mean(phis);
+  fmt::print(
+      "run {} (Gamma {}), {} snapshots; phi = {:.4f} +- {:.4f} (95% CI of the mean allowing for "
+      "correlated taps: tau {:.2f}, n_eff {:.1f}{}; the paper's CI {:.4f})\n",
+      run_id, config.tap.gamma, phis.size(), phi.mean, phi.ci.value_or(0.0), phi.tau.value_or(0.5),
+      phi.n_eff.value_or(0.0), phi.reliable ? "" : ", unreliable", phi.ci_paper.value_or(0.0));
   fmt::print("{:<18} {:>11} {:>11} {:>11} {:>10} {:>10} {:>8} {:>7} {:>10}\n", "variant",
              "mean dphi", "mean|dphi|", "max|dphi|", "mean dk", "max|dk|", "changed", "capped",
              "extra t");

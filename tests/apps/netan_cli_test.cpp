@@ -552,10 +552,22 @@ TEST_F(NetanDb, SummaryMeansAndIntervalsMatchTheStoredRows) {
     double mean = 0, ss = 0;
     for (double v : values[q]) mean += v / 6.0;
     for (double v : values[q]) ss += (v - mean) * (v - mean);
-    const double ci = 1.96 * std::sqrt(ss / 5.0) / std::sqrt(6.0);
+    const double ci_paper = 1.96 * std::sqrt(ss / 5.0) / std::sqrt(6.0);
     const double tol = 1e-12 * (1.0 + std::abs(mean));
     EXPECT_NEAR(std::stod(row.at(names[q] + "_mean")), mean, tol) << names[q];
-    EXPECT_NEAR(std::stod(row.at(names[q] + "_ci")), ci, tol) << names[q];
+    if (ss == 0.0) {  // the same in every snapshot: no CI (empty), not 0
+      EXPECT_EQ(row.at(names[q] + "_ci_paper"), "") << names[q];
+      continue;
+    }
+    EXPECT_NEAR(std::stod(row.at(names[q] + "_ci_paper")), ci_paper, tol) << names[q];
+    // The correlation-aware CI is the paper's times sqrt(2 tau), tau >= 1/2; six taps are far
+    // too few to trust it (n_eff < 40).
+    const double tau = std::stod(row.at(names[q] + "_tau"));
+    EXPECT_GE(tau, 0.5) << names[q];
+    EXPECT_NEAR(std::stod(row.at(names[q] + "_ci")), ci_paper * std::sqrt(2.0 * tau), tol)
+        << names[q];
+    EXPECT_NEAR(std::stod(row.at(names[q] + "_n_eff")), 6.0 / (2.0 * tau), tol) << names[q];
+    EXPECT_EQ(row.at(names[q] + "_reliable"), "0") << names[q];
   }
 
   // The halves for the stationarity check: taps 3..5 and 6..8, each with its own mean.

@@ -508,8 +508,13 @@ TEST(TapsimRelaxCheck, RelaxesEachStoredSnapshotWithTheRunsParametersAndReportsT
   const auto r =
       run_process({GN_RELAX_CHECK, "--db", db, "--run", "1", "--discard", "0"}, dir.file("check"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // Stored phi 0.25 and 0.5: mean 0.375, 95% CI 1.96 s / sqrt(2) with s = 0.25 / sqrt(2).
-  EXPECT_NE(r.out.find("run 1 (Gamma 1), 2 snapshots; phi = 0.3750 +- 0.2450"), std::string::npos)
+  // Stored phi 0.25 and 0.5: mean 0.375, the paper's 95% CI 1.96 s / sqrt(2) with
+  // s = 0.25 / sqrt(2); two values are anti-correlated (rho(1) = -1/2), so tau is its floor 1/2
+  // and the correlation-aware CI is the same, from n_eff = 2: unreliable.
+  EXPECT_NE(r.out.find("run 1 (Gamma 1), 2 snapshots; phi = 0.3750 +- 0.2450 (95% CI of the mean "
+                       "allowing for correlated taps: tau 0.50, n_eff 2.0, unreliable; the "
+                       "paper's CI 0.2450)"),
+            std::string::npos)
       << r.out;
   const double rest = 0.5 - 1e-5, height = rest + 0.5;
   const double phi =

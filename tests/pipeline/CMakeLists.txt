@@ -5,3 +5,5 @@ foreach(name report_test state_views_test hexatic_order_test project_paper_test)
   add_test(NAME pipeline.${name}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py -v)
 endforeach()
+# The state views' statistics are computed by netan (gn::store).
+set_tests_properties(pipeline.state_views_test PROPERTIES ENVIRONMENT GN_NETAN=$<TARGET_FILE:netan>)

@@ -12,10 +12,16 @@ import report  # noqa: E402
 from report import Estimate  # noqa: E402
 
 
+# The quantities and their names, as the schema's view `quantities` gives them (a subset).
+LABELS = {"phi": "φ", "mean_degree": "⟨k⟩", "n3": "triangles", "n4": "squares",
+          "n6": "hexagons"}
+
+
 def state(gamma, phi, n3=(0.0, 0.0), n4=(0.0, 0.0), n=10, halves=(), phi_range=(0.0, 0.01),
           capped=0):
-    """A tapped state with phi = (mean, ci), the given triangles and squares, the rest 0."""
-    values = {stem: Estimate(0.0, 0.0) for stem in report.STEMS}
+    """A tapped state with phi = (mean, ci[, ci_paper, n_eff, reliable]), the given triangles and
+    squares, the rest 0 ± 0."""
+    values = {stem: Estimate(0.0, 0.0) for stem in LABELS}
     values.update(phi=Estimate(*phi), n3=Estimate(*n3), n4=Estimate(*n4))
     return report.State(kind="tapped", run=int(gamma * 10), seq=0, gamma=gamma, n=n, runs=1,
                         discard=5, n_capped=capped, phi_min=phi_range[0],
@@ -53,7 +59,7 @@ class KeyTest(unittest.TestCase):
         self.assertEqual(how, "closest, Γ = 10")
 
     def test_relative_differences_and_ci_separation(self):
-        rows = report.key_test(SWEEP, 2)
+        rows = report.key_test(SWEEP, 2, LABELS)
         self.assertEqual([r.label for r in rows], ["Γ = 1", "Γ = 2"])
         cells = {c.name: c for c in rows[1].cells}
         # triangles: branch 0.75 * 10 + 0.25 * 14 = 11, CI 0.75 * 1 + 0.25 * 3 = 1.5;
@@ -78,8 +84,36 @@ class KeyTest(unittest.TestCase):
         # With Gamma = 6 at 0.815 ± 0.004: 2 vs 6 overlap (0.005 <= 0.002 + 0.004); 4 vs 6 do
         # not (0.015 > 0.006), nor 1 vs 10 (0.01 > 0.004).
         sweep = SWEEP[:3] + [state(6, (0.815, 0.004))] + SWEEP[4:]
-        self.assertEqual([r.label for r in report.equal_phi_pairs(sweep)], ["Γ = 2 vs 6"])
-        self.assertEqual(report.equal_phi_pairs(SWEEP), [])
+        self.assertEqual([r.label for r in report.equal_phi_pairs(sweep, LABELS)], ["Γ = 2 vs 6"])
+        self.assertEqual(report.equal_phi_pairs(SWEEP, LABELS), [])
+
+    def test_an_unreliable_ci_marks_a_separation_as_unsure(self):
+        # As above, triangles 8 ± 1 against the branch's 11 ± 1.5 separate; with Gamma = 2's CI
+        # from fewer than 40 effective taps the verdict is 'unsure' (? on stdout), not '*'.
+        sweep = list(SWEEP)
+        sweep[1] = state(2, (0.82, 0.002), n3=(8, 1, 0.5, 12.0, False), n4=(10, 1))
+        cells = {c.name: c for c in report.key_test(sweep, 2, LABELS)[1].cells}
+        self.assertEqual(cells["triangles"].verdict, "unsure")
+        self.assertFalse(cells["triangles"].separate)
+        self.assertIn("triangles +37.5%?", report.comparison_line(
+            report.key_test(sweep, 2, LABELS)[1]))
+
+    def test_one_snapshot_has_no_ci_and_is_never_marked(self):
+        # One kept tap: no CI (None, shown as '—'); its difference is not marked, however large.
+        sweep = list(SWEEP)
+        sweep[1] = state(2, (0.82, 0.002), n3=(30.0, None), n4=(10, 1), n=1)
+        cells = {c.name: c for c in report.key_test(sweep, 2, LABELS)[1].cells}
+        self.assertEqual(cells["triangles"].verdict, "none")
+        self.assertEqual(report.fmt(cells["triangles"].a), "30 ± —")
+        self.assertNotIn("*", report.comparison_line(report.key_test(sweep, 2, LABELS)[1]))
+
+    def test_a_constant_is_exact(self):
+        # A value the protocol sets (no CI, but a variance at rounding level) is shown without a
+        # CI and counts as exact: 0.82 against 0.83 ± 0.005 separates.
+        const = Estimate(0.82, None, None, None, True, constant=True)
+        self.assertEqual(report.fmt(const), "0.82")
+        self.assertEqual(report.verdict(const, Estimate(0.83, 0.005)), "sep")
+        self.assertEqual(report.verdict(const, Estimate(0.823, 0.005)), "ovl")
 
 
 class StdoutSummary(unittest.TestCase):
@@ -89,7 +123,7 @@ class StdoutSummary(unittest.TestCase):
         # = 1/7, triangles of the branch (6/7) 0 + (1/7) 14 = 2 against 8: -75.0%, CIs 1 and
         # 3/7 separate (6 > 1.43). Gamma = 1 (0.86) is above the branch: the closest, 10.
         tapped = SWEEP[:3] + [state(6, (0.815, 0.004))] + SWEEP[4:]
-        sweep = report.Sweep(db="x.db", tapped=tapped, compressed=[], runs=[])
+        sweep = report.Sweep(db="x.db", tapped=tapped, compressed=[], runs=[], labels=LABELS)
         lines = report.stdout_summary("t", sweep, report.analyse(sweep)).splitlines()
         self.assertIn("the branch test", lines[0])
         self.assertTrue(lines[1].startswith("  Γ = 1 vs closest, Γ = 10: "), lines[1])
@@ -120,6 +154,11 @@ class Stationarity(unittest.TestCase):
         steady = state(4, (0.8025, 0.002), halves=((0.80, 0.003), (0.805, 0.003)),
                        phi_range=(0.79, 0.82))
         self.assertEqual(report.stationarity(steady).status, "steady")
+        # The same halves with an unreliable CI: the verdict is marked '?'.
+        unsure = state(4, (0.805, 0.002), halves=((0.80, 0.002, 0.001, 12.0, False),
+                                                  (0.81, 0.002, 0.001, 12.0, False)),
+                       phi_range=(0.79, 0.82))
+        self.assertEqual(report.stationarity(unsure).status, "drifting?")
         # Fewer than four kept taps: not checked.
         self.assertIsNone(report.stationarity(state(4, (0.8, 0.0), n=3, halves=((0.8, 0),
                                                                                   (0.8, 0)))))

@@ -1,23 +1,35 @@
 #!/usr/bin/env python3
-"""The state views of schemas/004_states.sql and 007_roles.sql on a database built from
-schemas/*.sql with hand-made rows: which snapshots make a state (transient from `sweep_runs`,
-else 500; compress seeds pooled, other parameters not), n, mean, var, ci and the halves computed
-by hand, the runs' sweep and role, and the migration of a version-4 `transients` table."""
+"""The state views of schemas/views.sql on a database built from schemas/*.sql with hand-made
+rows, their statistics computed by `netan statistics` (the path in GN_NETAN): which snapshots make
+a state (transient from `sweep_runs`, else 500; compress seeds pooled, other parameters not), n,
+mean, var, both CIs and the halves computed by hand, the runs' sweep and role, and the migration
+of a version-4 `transients` table."""
 import math
 import os
+import re
 import sqlite3
+import subprocess
+import tempfile
 import unittest
 
 SCHEMAS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "schemas")
+NETAN = os.environ.get("GN_NETAN", "netan")
+# gn::store's PRAGMA application_id (libs/store/src/database.cpp), which netan checks.
+APPLICATION_ID = 0x474E4554
 
 
-def database(before=None):
-    """The schema of schemas/*.sql (only the files named before `before`, if given)."""
-    con = sqlite3.connect(":memory:")
-    for name in sorted(os.listdir(SCHEMAS)):
-        if name.endswith(".sql") and (before is None or name < before):
-            with open(os.path.join(SCHEMAS, name)) as f:
-                con.executescript(f.read())
+def database(before=None, path=":memory:"):
+    """The schema of schemas/*.sql (only the files named before `before`, if given), stamped as
+    gn::store stamps it."""
+    con = sqlite3.connect(path, isolation_level=None)
+    names = [n for n in sorted(os.listdir(SCHEMAS))
+             if n.endswith(".sql") and (before is None or n < before)]
+    for name in names:
+        with open(os.path.join(SCHEMAS, name)) as f:
+            con.executescript(f.read())
+    migrations = [n for n in names if re.match(r"\d{3}_", n)]
+    con.execute(f"PRAGMA application_id = {APPLICATION_ID}")
+    con.execute(f"PRAGMA user_version = {len(migrations)}")
     con.execute("INSERT INTO analyses VALUES (1, 'a', 't', 'v')")
     return con
 
@@ -39,7 +51,9 @@ def add_snapshot(con, run_id, seq, phi, k=4.0, flags=0):
 
 class StateViews(unittest.TestCase):
     def setUp(self):
-        self.con = con = database()
+        self.dir = tempfile.TemporaryDirectory()
+        self.path = os.path.join(self.dir.name, "t.db")
+        self.con = con = database(path=self.path)
         # A tapsim run of 8 taps (seq 0 the start packing) with phi = 0.80 + 0.01 seq.
         add_run(con, 1, "tapsim", 1, "gamma=2;seed=1;taps=8")
         for seq in range(9):
@@ -50,7 +64,16 @@ class StateViews(unittest.TestCase):
             add_snapshot(con, run_id, 1, 0.82, k=3.0 + seed)
             add_snapshot(con, run_id, 2, 0.85, k=5.0)
 
+    def tearDown(self):
+        self.con.close()
+        self.dir.cleanup()
+
+    def refresh(self):
+        """netan statistics: the wide views and state_statistics from the rows as they are."""
+        subprocess.run([NETAN, "statistics", "--db", self.path], check=True)
+
     def summary(self, kind):
+        self.refresh()
         self.con.row_factory = sqlite3.Row
         return self.con.execute("SELECT * FROM state_summary WHERE state_kind = ? ORDER BY"
                                 " state_run, state_seq", (kind,)).fetchall()
@@ -64,7 +87,15 @@ class StateViews(unittest.TestCase):
         self.assertEqual((s["n"], s["first_seq"], s["last_seq"], s["discard"]), (5, 4, 8, 3))
         self.assertAlmostEqual(s["phi_mean"], 0.86, places=12)
         self.assertAlmostEqual(s["phi_var"], 2.5e-4, places=15)
-        self.assertAlmostEqual(s["phi_ci"], 1.96 * math.sqrt(2.5e-4 / 5), places=12)
+        self.assertAlmostEqual(s["phi_ci_paper"], 1.96 * math.sqrt(2.5e-4 / 5), places=12)
+        # tau by hand, deviations -2, -1, 0, 1, 2 (x 0.01): c0 = 10/5 = 2; c1 = (2 + 0 + 0 + 2)/5
+        # = 0.8, rho(1) = 0.4, tau(1) = 0.9 (1 < 5 tau); c2 = (0 - 1 + 0)/5 = -0.2, rho(2) = -0.1,
+        # tau(2) = 0.8 (2 < 5 tau): no window up to n/2 = 2, so tau is the largest, 0.9, and the
+        # CI the paper's times sqrt(1.8).
+        self.assertAlmostEqual(s["phi_tau"], 0.9, places=12)
+        self.assertAlmostEqual(s["phi_ci"], s["phi_ci_paper"] * math.sqrt(1.8), places=12)
+        self.assertAlmostEqual(s["phi_n_eff"], 5 / 1.8, places=12)
+        self.assertEqual(s["phi_reliable"], 0)
         self.assertAlmostEqual(s["phi_max"] - s["phi_min"], 0.04, places=12)
         self.assertEqual(s["n_capped"], 1)  # seq 7
         self.assertAlmostEqual(s["mean_degree_var"], 0.0, places=15)
@@ -85,18 +116,28 @@ class StateViews(unittest.TestCase):
         # Runs 2 and 3 pool (state_run 2), run 4 (another n) is on its own; one state per seq.
         self.assertEqual([(r["state_run"], r["state_seq"], r["n"], r["runs"]) for r in rows],
                          [(2, 1, 2, 2), (2, 2, 2, 2), (4, 1, 1, 1), (4, 2, 1, 1)])
-        # <k> at seq 1 of runs 2 and 3: 4 and 5, mean 4.5, var 0.5, ci 1.96 sqrt(0.5 / 2).
+        # <k> at seq 1 of runs 2 and 3: 4 and 5, mean 4.5, var 0.5, ci 1.96 sqrt(0.5 / 2); the
+        # seeds are independent runs, so both CIs are that one.
         self.assertAlmostEqual(rows[0]["mean_degree_mean"], 4.5, places=12)
         self.assertAlmostEqual(rows[0]["mean_degree_ci"], 1.96 * 0.5, places=12)
-        # One packing: no variance, no CI.
-        self.assertIsNone(rows[2]["mean_degree_var"])
-        self.assertIsNone(rows[2]["mean_degree_ci"])
+        self.assertAlmostEqual(rows[0]["mean_degree_ci_paper"], 1.96 * 0.5, places=12)
+        self.assertAlmostEqual(rows[0]["mean_degree_tau"], 0.5, places=12)
+        # phi at seq 1 is the requested 0.82 in both: a value the protocol sets, no CI.
+        self.assertIsNotNone(rows[0]["phi_var"])
+        self.assertIsNone(rows[0]["phi_ci"])
+        self.assertIsNone(rows[0]["phi_ci_paper"])
+        # One packing: no variance, no CI (NULL, never 0), and not reliable.
+        for col in ("mean_degree_var", "mean_degree_ci", "mean_degree_ci_paper",
+                    "mean_degree_tau", "mean_degree_n_eff"):
+            self.assertIsNone(rows[2][col], col)
+        self.assertEqual(rows[2]["mean_degree_reliable"], 0)
 
     def test_sweep_and_role_of_the_states(self):
         con = self.con
         con.execute("INSERT INTO sweep_runs VALUES (1, 'quick', 'measurement', NULL, 3)")
         con.execute("INSERT INTO sweep_runs VALUES (2, 'quick', 'reference', NULL, NULL)")
         con.execute("INSERT INTO sweep_runs VALUES (3, 'quick', 'reference', NULL, NULL)")
+        self.refresh()
         rows = con.execute("SELECT state_kind, state_run, state_seq, gamma, n FROM state_summary"
                            " WHERE sweep = 'quick' AND role = 'measurement'").fetchall()
         self.assertEqual(rows, [("tapped", 1, 0, 2.0, 5)])
