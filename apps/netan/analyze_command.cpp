@@ -30,9 +30,9 @@
 #include "gn/network/force_networks.hpp"
 #include "gn/network/snapshot_analysis.hpp"
 #include "gn/store/metric_store.hpp"
-#include "gn/store/state_statistics.hpp"
 #include "gn/store/run_store.hpp"
 #include "gn/store/snapshot_store.hpp"
+#include "gn/store/state_statistics.hpp"
 #include "stored_packing.hpp"
 
 namespace po = boost::program_options;

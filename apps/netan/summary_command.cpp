@@ -39,8 +39,8 @@ struct Quantity {
 };
 
 std::vector<Quantity> read_quantities(store::Database& db) {
-  store::Statement st(db,
-                      "SELECT quantity, label FROM quantities WHERE x_kind IS NULL ORDER BY position");
+  store::Statement st(
+      db, "SELECT quantity, label FROM quantities WHERE x_kind IS NULL ORDER BY position");
   std::vector<Quantity> out;
   while (st.step()) out.push_back({st.column_text(0), st.column_text(1)});
   return out;
@@ -56,8 +56,8 @@ struct Stat {
 };
 
 /// The per-quantity columns of state_summary that the summary prints, in the CSV's order.
-constexpr std::array<const char*, 6> kStatColumns = {"mean", "ci", "ci_paper", "tau", "n_eff",
-                                                     "reliable"};
+constexpr std::array<const char*, 6> kStatColumns = {"mean", "ci",    "ci_paper",
+                                                     "tau",  "n_eff", "reliable"};
 
 /// One row of state_summary (schemas/views.sql has the meaning of each column).
 struct StateRow {
@@ -181,8 +181,8 @@ void print_csv(app::Output& out, std::int64_t analysis_id, const std::vector<Qua
 }
 
 /// An array of one object per state, with the CSV's columns as keys.
-void print_json(app::Output& out, std::int64_t analysis_id,
-                const std::vector<Quantity>& quantities, const std::vector<StateRow>& states) {
+void print_json(app::Output& out, std::int64_t analysis_id, const std::vector<Quantity>& quantities,
+                const std::vector<StateRow>& states) {
   out.write("[");
   const char* separator = "";
   for (const StateRow& s : states) {
@@ -245,7 +245,8 @@ int summary_command(int argc, char** argv) {
           "pooled over the compress seeds): n, mean, the 95% confidence interval allowing for\n"
           "the correlation of successive taps (ci), the paper's (ci_paper), tau_int, n_eff and\n"
           "whether the CI is reliable (n_eff >= 40), of phi, <k>, <l>, D, polygon counts (full\n"
-          "contact network) and the trace of Sigma: the state_summary view. A run's transient is its first 500 taps unless netan transient\n"
+          "contact network) and the trace of Sigma: the state_summary view. A run's transient is "
+          "its first 500 taps unless netan transient\n"
           "set another; the deposit (seq 0) is never counted. --sweep and --role select the\n"
           "states whose run netan label labelled so (a compressed state: its lowest run).\n"
           "On stdout: a table, or with --csv a header line and one line per state, or with\n"
@@ -286,12 +287,13 @@ int statistics_command(int argc, char** argv) {
   StatisticsOptions o;
   const po::options_description opts = o.options();
   po::variables_map vm;
-  if (!parse_options(argc, argv, opts,
-                     "Usage: netan statistics --db FILE\n"
-                     "Recomputes the statistics of every state (the table state_statistics, which\n"
-                     "netan analyze, label, transient and merge keep up to date themselves): after\n"
-                     "rows were changed with SQL. Nothing on stdout.\n\n",
-                     vm))
+  if (!parse_options(
+          argc, argv, opts,
+          "Usage: netan statistics --db FILE\n"
+          "Recomputes the statistics of every state (the table state_statistics, which\n"
+          "netan analyze, label, transient and merge keep up to date themselves): after\n"
+          "rows were changed with SQL. Nothing on stdout.\n\n",
+          vm))
     return 0;
   o.validate();
   store::Database db(o.db, store::OpenMode::Update);

@@ -249,12 +249,17 @@ TEST(DatabaseRule, AReadOnlyArchiveIsReadWithoutSideFiles) {
   ASSERT_EQ(chmod(archive.c_str(), 0555), 0);
   ASSERT_EQ(chmod(out.c_str(), 0777), 0);
   const std::string before = gn::test::read_bytes(copy);
-  // Root ignores file modes: the tools then run as an unprivileged user.
+  // Root ignores file modes: the tools then run as an unprivileged user, from a copy of netan in
+  // this 0755 folder, since the build tree may sit in a folder only its owner can enter (a clone
+  // in root's 0700 home).
+  const std::string netan = dir.file("netan");
+  std::filesystem::copy_file(GN_NETAN, netan);
+  ASSERT_EQ(chmod(netan.c_str(), 0755), 0);
   const std::vector<std::vector<std::string>> commands = {
-      {GN_NETAN, "summary", "--db", copy},
-      {GN_NETAN, "summary", "--db", copy, "--csv"},
-      {GN_NETAN, "export", "--db", copy, "--snapshot", "2", "--format", "csv", "-o", out + "/x"},
-      {GN_NETAN, "render", "--db", copy, "--snapshot", "2", "-o", out + "/x.svg"}};
+      {netan, "summary", "--db", copy},
+      {netan, "summary", "--db", copy, "--csv"},
+      {netan, "export", "--db", copy, "--snapshot", "2", "--format", "csv", "-o", out + "/x"},
+      {netan, "render", "--db", copy, "--snapshot", "2", "-o", out + "/x.svg"}};
   for (const auto& argv : commands) {
     const auto r = test::run_process_as_unprivileged(argv, out + "/log");
     EXPECT_EQ(r.exit_code, 0) << argv[1] << ": " << r.err;

@@ -598,7 +598,7 @@ TEST_F(NetanDb, SummaryMeansAndIntervalsMatchTheStoredRows) {
   // The table names the analysis and every quantity.
   r = netan(dir_, {"summary", "--db", db});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* label : {"analysis 1", "phi", "<k>", "<l>", "D", "8+ polygons", "Sigma trace"})
+  for (const char* label : {"analysis 1", "φ", "⟨k⟩", "⟨l⟩", "D", "8+ polygons", "Tr Σ", "paper"})
     EXPECT_NE(r.out.find(label), std::string::npos) << label;
 }
 

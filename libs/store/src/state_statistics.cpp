@@ -18,8 +18,9 @@ namespace {
 
 /// The columns of state_statistics that state_part_summary shows per quantity, with their suffix.
 constexpr std::pair<const char*, const char*> kWideColumns[] = {
-    {"mean", "mean"}, {"var", "var"},     {"ci", "ci"},          {"ci_paper", "ci_paper"},
-    {"tau", "tau"},   {"n_eff", "n_eff"}, {"reliable", "reliable"}};
+    {"mean", "mean"},         {"var", "var"}, {"ci", "ci"},
+    {"ci_paper", "ci_paper"}, {"tau", "tau"}, {"n_eff", "n_eff"},
+    {"reliable", "reliable"}};
 
 /// One series of state_values: the key of its state_statistics rows.
 struct SeriesKey {

@@ -24,8 +24,8 @@ inline constexpr double kMinReliableNEff = 40.0;
 /// tau_int of a series: tau(M) = 1/2 + sum_{t=1..M} rho(t), with rho(t) the sample
 /// autocorrelation (the mean subtracted, normalised by n) and M Sokal's window.
 struct IntegratedTime {
-  double tau = 0.5;       ///< floored at 1/2 (see estimate_tau)
-  std::size_t window = 0; ///< M (0: no window, the series is constant or shorter than 2)
+  double tau = 0.5;           ///< floored at 1/2 (see estimate_tau)
+  std::size_t window = 0;     ///< M (0: no window, the series is constant or shorter than 2)
   bool window_found = false;  ///< false: no M <= n/2 satisfied M >= c tau(M); tau is then the
                               ///< largest tau(M) over M <= n/2, a guess that the series is too
                               ///< short for
