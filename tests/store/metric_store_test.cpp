@@ -200,7 +200,7 @@ TEST(MetricStore, AVersionOneDatabaseIsMigratedKeepingItsSnapshots) {
     EXPECT_THROW(Database(path, OpenMode::ReadOnly), UsageError);
   }
   Database db(path, OpenMode::ReadWrite);
-  EXPECT_EQ(db.schema_version(), 7);
+  EXPECT_EQ(db.schema_version(), 8);
   MetricStore store(db);
   const auto a = store.ensure_analysis("a", "v").analysis_id;
   // 006 rebuilds `runs`: the run's snapshot survives it, and cascades work again afterwards.
