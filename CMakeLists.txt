@@ -23,19 +23,12 @@ find_package(Threads REQUIRED)
 
 include(cmake/GnTargets.cmake)
 
-# The commit the binary is built from, recorded in every run (runs.code_version).
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-  OUTPUT_VARIABLE GN_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-set(GN_GIT_SUFFIX "")
-if(GN_GIT_COMMIT)
-  set(GN_GIT_SUFFIX "+g${GN_GIT_COMMIT}")
-endif()
-
 add_subdirectory(libs/core)
 add_subdirectory(libs/dem)
 add_subdirectory(libs/store)
 add_subdirectory(libs/network)
+# The model, analysis and build identities, measured at build time (docs/ARCHITECTURE.md).
+add_subdirectory(libs/provenance)
 
 add_subdirectory(apps/common)
 add_subdirectory(apps/tapsim)

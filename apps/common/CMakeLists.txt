@@ -9,4 +9,4 @@ gn_add_library(app
     src/progress.cpp
     src/state_rows.cpp
     src/validate.cpp
-  PUBLIC_DEPS gn::core gn::dem gn::store Boost::program_options)
+  PUBLIC_DEPS gn::core gn::dem gn::store gn::provenance Boost::program_options)

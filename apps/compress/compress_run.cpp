@@ -16,7 +16,6 @@
 #include "gn/app/run_choice.hpp"
 #include "gn/app/state_rows.hpp"
 #include "gn/core/error.hpp"
-#include "gn/core/version.hpp"
 #include "gn/dem/contact_summary.hpp"
 #include "gn/store/jamming_store.hpp"
 #include "gn/store/run_store.hpp"
@@ -264,7 +263,7 @@ int run(Config config) {
     if (!runs.claim(run_id)) return print_result(config, db, run_id);
   } else {
     run_id = runs.create("compress", static_cast<std::int64_t>(config.seed),
-                         std::string(code_version()), to_params(config));
+                         provenance::code_version(), to_params(config), app::this_model());
     if (!config.quiet)
       fmt::print(stderr, "run {}: compress N = {}, ratio {}, mu {}, phi {} ({}), seed {}\n", run_id,
                  config.n, config.ratio, config.world.contact.mu, config.phi, config.mode,

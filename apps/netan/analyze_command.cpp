@@ -26,9 +26,9 @@
 #include "gn/app/ordered_parallel.hpp"
 #include "gn/app/progress.hpp"
 #include "gn/core/error.hpp"
-#include "gn/core/version.hpp"
 #include "gn/network/force_networks.hpp"
 #include "gn/network/snapshot_analysis.hpp"
+#include "gn/provenance/identity.hpp"
 #include "gn/store/metric_store.hpp"
 #include "gn/store/run_store.hpp"
 #include "gn/store/snapshot_store.hpp"
@@ -186,7 +186,20 @@ int analyze_command(int argc, char** argv) {
     usage_error("--run {}: database '{}' has no run {}", *run, db_path, *run);
   store::MetricStore metrics(db);
   const std::string key = params.key();
-  std::optional<store::AnalysisRecord> analysis = metrics.find_analysis(key);
+  // An analysis is its parameters and the analysis identity of the code: the results of
+  // another (or of an 'unknown' one, made before identities were recorded) are never reused;
+  // they stay beside a new analysis of every snapshot.
+  const std::string identity(provenance::analysis_identity());
+  const std::vector<store::AnalysisRecord> same_params = metrics.find_all_analyses(key);
+  for (const store::AnalysisRecord& a : same_params) {
+    if (!provenance::readable_analysis_identity(a.analysis_identity))
+      usage_error(
+          "analysis {} in '{}' has the analysis identity {}, which is not one this netan reads "
+          "('{}' and {} hex digits, or '{}'); restore it or use another --db",
+          a.analysis_id, db_path, gn::quoted(a.analysis_identity), provenance::kAnalysisPrefix,
+          provenance::kDigits, provenance::kUnknown);
+  }
+  std::optional<store::AnalysisRecord> analysis = metrics.find_analysis(key, identity);
   // A new analysis is recorded only when there is something to analyse.
   const std::vector<std::int64_t> pending =
       metrics.pending_snapshots(analysis ? analysis->analysis_id : 0, run);
@@ -201,7 +214,15 @@ int analyze_command(int argc, char** argv) {
     }
     return 0;
   }
-  if (!analysis) analysis = metrics.ensure_analysis(key, std::string(code_version()));
+  if (!analysis) {
+    if (!same_params.empty())  // a warning: printed even with -q
+      fmt::print(stderr,
+                 "netan analyze: warning: analysis {} with these parameters was made by analysis "
+                 "code {}, this netan is {}: making a new analysis beside it\n",
+                 same_params.front().analysis_id, same_params.front().analysis_identity, identity);
+    analysis = metrics.ensure_analysis(key, provenance::code_version(),
+                                       {identity, std::string(provenance::build_identity())});
+  }
   if (!quiet) {
     fmt::print(stderr, "analysis {} ({}): {} snapshots to analyse with {} jobs\n",
                analysis->analysis_id, key, pending.size(), jobs);

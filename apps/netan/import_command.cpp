@@ -20,7 +20,6 @@
 #include "gn/app/run_choice.hpp"
 #include "gn/core/error.hpp"
 #include "gn/core/sha256.hpp"
-#include "gn/core/version.hpp"
 #include "gn/network/packing_import.hpp"
 #include "gn/store/database.hpp"
 #include "gn/store/run_store.hpp"
@@ -133,7 +132,11 @@ int import_command(int argc, char** argv) {
     // Read after the claim: the process that owned the run may have stored more before it ended.
     if (const auto last = store.last(run_id)) start = static_cast<std::size_t>(last->meta.seq);
   } else {
-    run_id = runs.create(kTool, 0, std::string(code_version()), params);
+    // Another simulator made these packings: no model of ours to identify (the files' SHA-256
+    // in the parameters are what identifies them).
+    run_id = runs.create(
+        kTool, 0, provenance::code_version(), params,
+        {std::string(provenance::kExternal), std::string(provenance::build_identity())});
     created = true;
   }
   app::remove_empty_run_on_failure(runs, run_id, created, [&] {

@@ -10,7 +10,7 @@
 #include "gn/app/main_wrapper.hpp"
 #include "gn/app/output.hpp"
 #include "gn/core/error.hpp"
-#include "gn/core/version.hpp"
+#include "gn/provenance/identity.hpp"
 
 namespace {
 
@@ -23,7 +23,9 @@ std::string usage() {
   }
   return out +
          "\nOutput: data only on stdout, in the format each command states; messages on stderr.\n"
-         "'-' is standard input or output wherever a file is read or written.\n";
+         "'-' is standard input or output wherever a file is read or written.\n"
+         "netan --version: the version and the identities of the code; netan --identity: the\n"
+         "analysis identity alone (what netan analyze records).\n";
 }
 
 int netan_main(int argc, char** argv) {
@@ -37,7 +39,12 @@ int netan_main(int argc, char** argv) {
     return 0;
   }
   if (name == "--version") {
-    gn::app::write_stdout(fmt::format("netan {}\n", gn::code_version()));
+    gn::app::write_stdout(fmt::format("netan {}\n{}", gn::provenance::code_version(),
+                                      gn::provenance::version_lines()));
+    return 0;
+  }
+  if (name == "--identity") {
+    gn::app::write_stdout(fmt::format("{}\n", gn::provenance::analysis_identity()));
     return 0;
   }
   for (const gn::netan::Command& c : gn::netan::kCommands) {

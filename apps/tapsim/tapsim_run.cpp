@@ -8,7 +8,6 @@
 #include "gn/app/run_choice.hpp"
 #include "gn/app/state_rows.hpp"
 #include "gn/core/error.hpp"
-#include "gn/core/version.hpp"
 #include "gn/dem/contact_summary.hpp"
 #include "gn/dem/deposit.hpp"
 #include "gn/dem/packing_fraction.hpp"
@@ -71,7 +70,10 @@ dem::World world_from(const Config& config, const store::Snapshot& snap, std::ui
 }
 
 /// The packing --init-run starts from: the last snapshot of that finished tapsim run, which
-/// must have this run's N and box width. Checked before anything is written.
+/// must have this run's N and box width. Checked before anything is written. A run of another
+/// model is a valid start: the packing is an initial condition (a state in equilibrium, which
+/// this run's first taps leave behind in its transient), not a trajectory continued; the run's
+/// init-run parameter names it, and its row its model.
 store::Snapshot initial_packing(const Config& config, store::RunStore& runs,
                                 store::SnapshotStore& snaps) {
   const std::int64_t id = config.init_run;
@@ -83,6 +85,7 @@ store::Snapshot initial_packing(const Config& config, store::RunStore& runs,
                 found->status);
   auto last = snaps.last(id);
   if (!last) usage_error("--init-run {}: run {} has no snapshot", id, id);
+  app::require_readable_model(*found, config.db);
   const auto& m = last->meta;
   if (m.n_particles != config.n || m.box_width != config.world.width || m.box_height)
     usage_error(
@@ -96,8 +99,8 @@ store::Snapshot initial_packing(const Config& config, store::RunStore& runs,
 /// relaxed again, this run's clock starting at 0), or a relaxed random deposit. Returns the
 /// world to tap.
 dem::World first_snapshot(const Config& config, std::int64_t run_id, store::SnapshotStore& snaps,
-                          dem::EquilibriumDetector& detector,
-                          std::optional<store::Snapshot> start) {
+                          dem::EquilibriumDetector& detector, std::optional<store::Snapshot> start,
+                          const std::string& init_model) {
   std::optional<dem::World> world;
   store::Snapshot first;
   if (start) {
@@ -125,8 +128,12 @@ dem::World first_snapshot(const Config& config, std::int64_t run_id, store::Snap
   write_snapshot(snaps, first, config.taps == 0);
   if (!config.quiet) {
     if (start)
-      fmt::print(stderr, "start: phi = {:.4f}, the last snapshot of run {}\n", first.meta.phi,
-                 config.init_run);
+      fmt::print(stderr, "start: phi = {:.4f}, the last snapshot of run {}{}\n", first.meta.phi,
+                 config.init_run,
+                 init_model == provenance::model_identity()
+                     ? ""
+                     : fmt::format(" (made by model {}, this tapsim is model {})", init_model,
+                                   provenance::model_identity()));
     else
       fmt::print(stderr, "deposit: phi = {:.4f} after {:.1f} time units\n", first.meta.phi,
                  first.meta.relax_time);
@@ -157,7 +164,11 @@ int run(Config config) {
     return 0;
   }
   std::optional<store::Snapshot> start;
-  if (config.init_run != 0) start = initial_packing(config, runs, snaps);
+  std::string init_model;  // of the --init-run run
+  if (config.init_run != 0) {
+    start = initial_packing(config, runs, snaps);
+    init_model = runs.get(config.init_run)->model_identity;
+  }
 
   std::optional<dem::World> world;
   std::int64_t seq = 0;
@@ -193,7 +204,7 @@ int run(Config config) {
     }
   } else {
     run_id = runs.create("tapsim", static_cast<std::int64_t>(config.seed),
-                         std::string(code_version()), to_params(config));
+                         provenance::code_version(), to_params(config), app::this_model());
     created = true;
     if (!config.quiet)
       fmt::print(stderr, "run {}: Gamma = {}, {} taps, N = {}, {}\n", run_id, config.tap.gamma,
@@ -205,7 +216,7 @@ int run(Config config) {
   dem::EquilibriumDetector detector(config.equilibrium);
   if (!world) {
     world.emplace(app::remove_empty_run_on_failure(runs, run_id, created, [&] {
-      return first_snapshot(config, run_id, snaps, detector, std::move(start));
+      return first_snapshot(config, run_id, snaps, detector, std::move(start), init_model);
     }));
   }
 

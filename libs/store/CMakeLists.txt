@@ -3,7 +3,8 @@
 set(GN_SCHEMA_FILES ${PROJECT_SOURCE_DIR}/schemas/001_initial.sql
   ${PROJECT_SOURCE_DIR}/schemas/002_network.sql ${PROJECT_SOURCE_DIR}/schemas/003_compress.sql
   ${PROJECT_SOURCE_DIR}/schemas/004_states.sql ${PROJECT_SOURCE_DIR}/schemas/005_sigma_sign.sql
-  ${PROJECT_SOURCE_DIR}/schemas/006_import.sql ${PROJECT_SOURCE_DIR}/schemas/007_roles.sql)
+  ${PROJECT_SOURCE_DIR}/schemas/006_import.sql ${PROJECT_SOURCE_DIR}/schemas/007_roles.sql
+  ${PROJECT_SOURCE_DIR}/schemas/008_provenance.sql)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GN_SCHEMA_FILES})
 file(READ ${PROJECT_SOURCE_DIR}/schemas/001_initial.sql GN_SCHEMA_001)
 file(READ ${PROJECT_SOURCE_DIR}/schemas/002_network.sql GN_SCHEMA_002)
@@ -12,6 +13,7 @@ file(READ ${PROJECT_SOURCE_DIR}/schemas/004_states.sql GN_SCHEMA_004)
 file(READ ${PROJECT_SOURCE_DIR}/schemas/005_sigma_sign.sql GN_SCHEMA_005)
 file(READ ${PROJECT_SOURCE_DIR}/schemas/006_import.sql GN_SCHEMA_006)
 file(READ ${PROJECT_SOURCE_DIR}/schemas/007_roles.sql GN_SCHEMA_007)
+file(READ ${PROJECT_SOURCE_DIR}/schemas/008_provenance.sql GN_SCHEMA_008)
 configure_file(src/schema_sql.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/schema_sql.cpp @ONLY)
 
 gn_add_library(store

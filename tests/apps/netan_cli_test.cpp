@@ -187,7 +187,7 @@ TEST(NetanAnalyze, HexagonMatchesAnIndependentComputation) {
   std::int64_t id = 0;
   {
     store::Database db(path, store::OpenMode::ReadWrite);
-    const auto run = store::RunStore(db).create("tapsim", 1, "test", {});
+    const auto run = store::RunStore(db).create("tapsim", 1, "test", {}, {});
     hex = hexagon_snapshot(run);
     id = store::SnapshotStore(db).write(hex);
   }
@@ -289,7 +289,7 @@ TEST(NetanAnalyze, ASlabRegionKeepsOnlyTheGrainsWhoseCentresLieInIt) {
   const std::string path = dir.file("hex.db");
   {
     store::Database db(path, store::OpenMode::ReadWrite);
-    const auto run = store::RunStore(db).create("tapsim", 1, "test", {});
+    const auto run = store::RunStore(db).create("tapsim", 1, "test", {}, {});
     store::SnapshotStore(db).write(hexagon_snapshot(run));
   }
   // y in [9.5, 10.5]: the centre and grains 1 and 4 (on the x axis) — a path of 3 nodes.
@@ -311,7 +311,7 @@ TEST(NetanAnalyze, AnEulerViolationFailsNamingTheSnapshotAndKeepsEarlierOnes) {
   std::int64_t bad = 0;
   {
     store::Database db(path, store::OpenMode::ReadWrite);
-    const auto run = store::RunStore(db).create("tapsim", 1, "test", {});
+    const auto run = store::RunStore(db).create("tapsim", 1, "test", {}, {});
     store::SnapshotStore snaps(db);
     snaps.write(hexagon_snapshot(run));
     // Two crossing contacts: a square's diagonals, 0-2 and 1-3, plus its sides.
@@ -344,7 +344,7 @@ TEST(NetanAnalyze, APeriodicSnapshotUsesTheTorusAndTheWholeBox) {
   std::int64_t id = 0;
   {
     store::Database db(path, store::OpenMode::ReadWrite);
-    const auto run = store::RunStore(db).create("compress", 1, "test", {});
+    const auto run = store::RunStore(db).create("compress", 1, "test", {}, {});
     store::Snapshot s;
     s.meta.run_id = run;
     s.meta.n_particles = 16;

@@ -455,7 +455,7 @@ TEST(Tapsim, InitRunRefusesAnUnfinishedRunWithoutTouchingTheDatabase) {
   {
     // A run that was created but never finished (as after a crash before its first snapshot).
     store::Database d(db, store::OpenMode::ReadWrite);
-    store::RunStore(d).create("tapsim", 1, "test", {{"gamma", "4"}});
+    store::RunStore(d).create("tapsim", 1, "test", {{"gamma", "4"}}, {});
     d.exec("PRAGMA wal_checkpoint(TRUNCATE)");
   }
   const std::string before = bytes_of(db);

@@ -27,7 +27,7 @@ std::string seed_database(const TempDir& dir) {
   const std::string path = dir.file("seed.db");
   {
     Database db(path, OpenMode::ReadWrite);
-    const auto run = RunStore(db).create("tapsim", 1, "test", {{"gamma", "2"}});
+    const auto run = RunStore(db).create("tapsim", 1, "test", {{"gamma", "2"}}, {});
     for (int seq = 0; seq < 3; ++seq) {
       Snapshot s;
       s.meta.run_id = run;
@@ -40,7 +40,7 @@ std::string seed_database(const TempDir& dir) {
       s.meta.n_contacts = 39;
       SnapshotStore(db).write(s);
     }
-    MetricStore(db).ensure_analysis("fuzz", "test");
+    MetricStore(db).ensure_analysis("fuzz", "test", {});
   }
   return gn::test::read_bytes(path);  // the connection closed: no -wal left
 }

@@ -31,7 +31,7 @@ JammingProbeRow probe(std::int64_t run, const char* kind, double phi, bool jamme
 TEST(JammingStore, ProbesRoundTripAndARedoneProbeReplacesTheOld) {
   TempDir dir;
   Database db(dir.file("j.db"), OpenMode::ReadWrite);
-  const auto run = RunStore(db).create("compress", 1, "test", {{"n", "8"}});
+  const auto run = RunStore(db).create("compress", 1, "test", {{"n", "8"}}, {});
   JammingStore store(db);
   store.write(probe(run, "grid", 0.84, true));
   store.write(probe(run, "grid", 0.83, false));
@@ -53,7 +53,7 @@ TEST(JammingStore, ProbesRoundTripAndARedoneProbeReplacesTheOld) {
 TEST(JammingStore, PhiJIsNullUntilSetAndRefusesAnUnknownRun) {
   TempDir dir;
   Database db(dir.file("j.db"), OpenMode::ReadWrite);
-  const auto run = RunStore(db).create("compress", 1, "test", {{"n", "8"}});
+  const auto run = RunStore(db).create("compress", 1, "test", {{"n", "8"}}, {});
   JammingStore store(db);
   EXPECT_FALSE(store.phi_j(run).has_value());
   store.set_phi_j(run, 0.8412);

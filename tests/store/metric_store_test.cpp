@@ -47,10 +47,10 @@ SnapshotMetrics sample_metrics(std::int64_t snapshot, std::int64_t analysis) {
 TEST(MetricStore, RoundTripIsExact) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
-  const auto run = RunStore(db).create("tapsim", 1, "test", {});
+  const auto run = RunStore(db).create("tapsim", 1, "test", {}, {});
   const auto snap = add_snapshot(db, run, 0);
   MetricStore store(db);
-  const AnalysisRecord a = store.ensure_analysis("fstar=0,0.5", "v1");
+  const AnalysisRecord a = store.ensure_analysis("fstar=0,0.5", "v1", {});
   const SnapshotMetrics in = sample_metrics(snap, a.analysis_id);
   store.write({in});
   const auto out = store.read(snap, a.analysis_id);
@@ -64,29 +64,29 @@ TEST(MetricStore, AnalysesAreIdentifiedByTheirKey) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
   MetricStore store(db);
-  const AnalysisRecord a = store.ensure_analysis("k=1", "v1");
-  const AnalysisRecord again = store.ensure_analysis("k=1", "v2");
-  const AnalysisRecord b = store.ensure_analysis("k=2", "v1");
+  const AnalysisRecord a = store.ensure_analysis("k=1", "v1", {});
+  const AnalysisRecord again = store.ensure_analysis("k=1", "v2", {});
+  const AnalysisRecord b = store.ensure_analysis("k=2", "v1", {});
   EXPECT_EQ(again.analysis_id, a.analysis_id);
   EXPECT_EQ(again.code_version, "v1");  // the existing record, not a new one
   EXPECT_NE(b.analysis_id, a.analysis_id);
   EXPECT_EQ(store.analyses().size(), 2u);
-  ASSERT_TRUE(store.find_analysis("k=2").has_value());
-  EXPECT_EQ(store.find_analysis("k=2")->analysis_id, b.analysis_id);
-  EXPECT_FALSE(store.find_analysis("k=3").has_value());
+  ASSERT_TRUE(store.find_analysis("k=2", "").has_value());
+  EXPECT_EQ(store.find_analysis("k=2", "")->analysis_id, b.analysis_id);
+  EXPECT_FALSE(store.find_analysis("k=3", "").has_value());
 }
 
 TEST(MetricStore, PendingSnapshotsAreThoseWithoutMetricsOfThisAnalysis) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
   RunStore runs(db);
-  const auto r1 = runs.create("tapsim", 1, "test", {{"gamma", "1"}});
-  const auto r2 = runs.create("tapsim", 2, "test", {{"gamma", "2"}});
+  const auto r1 = runs.create("tapsim", 1, "test", {{"gamma", "1"}}, {});
+  const auto r2 = runs.create("tapsim", 2, "test", {{"gamma", "2"}}, {});
   const auto s10 = add_snapshot(db, r1, 0), s11 = add_snapshot(db, r1, 1);
   const auto s20 = add_snapshot(db, r2, 0);
   MetricStore store(db);
-  const auto a = store.ensure_analysis("a", "v").analysis_id;
-  const auto b = store.ensure_analysis("b", "v").analysis_id;
+  const auto a = store.ensure_analysis("a", "v", {}).analysis_id;
+  const auto b = store.ensure_analysis("b", "v", {}).analysis_id;
   store.write({sample_metrics(s11, a)});
   EXPECT_EQ(store.pending_snapshots(a, std::nullopt), (std::vector<std::int64_t>{s10, s20}));
   EXPECT_EQ(store.pending_snapshots(a, r1), (std::vector<std::int64_t>{s10}));
@@ -97,10 +97,10 @@ TEST(MetricStore, PendingSnapshotsAreThoseWithoutMetricsOfThisAnalysis) {
 TEST(MetricStore, AFailingBatchWritesNothing) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
-  const auto run = RunStore(db).create("tapsim", 1, "test", {});
+  const auto run = RunStore(db).create("tapsim", 1, "test", {}, {});
   const auto s0 = add_snapshot(db, run, 0), s1 = add_snapshot(db, run, 1);
   MetricStore store(db);
-  const auto a = store.ensure_analysis("a", "v").analysis_id;
+  const auto a = store.ensure_analysis("a", "v", {}).analysis_id;
   store.write({sample_metrics(s1, a)});
   // s0 is new, the second row names no snapshot (a foreign-key failure): the whole batch is
   // rolled back.
@@ -112,10 +112,10 @@ TEST(MetricStore, AFailingBatchWritesNothing) {
 TEST(MetricStore, ASnapshotStoredByAnotherWriterIsSkipped) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
-  const auto run = RunStore(db).create("tapsim", 1, "test", {});
+  const auto run = RunStore(db).create("tapsim", 1, "test", {}, {});
   const auto s0 = add_snapshot(db, run, 0), s1 = add_snapshot(db, run, 1);
   MetricStore store(db);
-  const auto a = store.ensure_analysis("a", "v").analysis_id;
+  const auto a = store.ensure_analysis("a", "v", {}).analysis_id;
   EXPECT_EQ(store.write({sample_metrics(s1, a)}), 1u);
   // As when two `netan analyze` with the same parameters overlap: s1 is already stored.
   EXPECT_EQ(store.write({sample_metrics(s0, a), sample_metrics(s1, a)}), 1u);
@@ -132,11 +132,11 @@ std::int64_t count(Database& db, const char* table) {
 TEST(MetricStore, DeletingASnapshotOrAnAnalysisDeletesItsMetrics) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
-  const auto run = RunStore(db).create("tapsim", 1, "test", {});
+  const auto run = RunStore(db).create("tapsim", 1, "test", {}, {});
   const auto s0 = add_snapshot(db, run, 0), s1 = add_snapshot(db, run, 1);
   MetricStore store(db);
-  const auto a = store.ensure_analysis("a", "v").analysis_id;
-  const auto b = store.ensure_analysis("b", "v").analysis_id;
+  const auto a = store.ensure_analysis("a", "v", {}).analysis_id;
+  const auto b = store.ensure_analysis("b", "v", {}).analysis_id;
   store.write({sample_metrics(s0, a), sample_metrics(s1, a), sample_metrics(s0, b)});
   EXPECT_EQ(count(db, "polygon_counts"), 9);
   db.exec(fmt::format("DELETE FROM snapshots WHERE snapshot_id = {}", s1));
@@ -152,10 +152,10 @@ TEST(MetricStore, DeletingASnapshotOrAnAnalysisDeletesItsMetrics) {
 TEST(MetricStore, CensusViewGroupsSizesEightAndMore) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
-  const auto run = RunStore(db).create("tapsim", 1, "test", {});
+  const auto run = RunStore(db).create("tapsim", 1, "test", {}, {});
   const auto s0 = add_snapshot(db, run, 0);
   MetricStore store(db);
-  const auto a = store.ensure_analysis("a", "v").analysis_id;
+  const auto a = store.ensure_analysis("a", "v", {}).analysis_id;
   SnapshotMetrics m = sample_metrics(s0, a);
   m.polygons = {{kContactNetworkFstar, 3, 5, 1.0},
                 {kContactNetworkFstar, 8, 2, 1.0},
@@ -200,12 +200,12 @@ TEST(MetricStore, AVersionOneDatabaseIsMigratedKeepingItsSnapshots) {
     EXPECT_THROW(Database(path, OpenMode::ReadOnly), UsageError);
   }
   Database db(path, OpenMode::ReadWrite);
-  EXPECT_EQ(db.schema_version(), 7);
+  EXPECT_EQ(db.schema_version(), 8);
   MetricStore store(db);
-  const auto a = store.ensure_analysis("a", "v").analysis_id;
+  const auto a = store.ensure_analysis("a", "v", {}).analysis_id;
   // 006 rebuilds `runs`: the run's snapshot survives it, and cascades work again afterwards.
   EXPECT_EQ(store.pending_snapshots(a, std::nullopt), (std::vector<std::int64_t>{1}));
-  const auto imported = RunStore(db).create("import", 0, "v", {});
+  const auto imported = RunStore(db).create("import", 0, "v", {}, {});
   EXPECT_EQ(RunStore(db).get(imported)->tool, "import");
   db.exec("DELETE FROM runs WHERE run_id = 1");
   EXPECT_EQ(store.pending_snapshots(a, std::nullopt), (std::vector<std::int64_t>{}));
@@ -233,10 +233,10 @@ TEST(MetricStore, AVersionTwoDatabaseIsMigratedKeepingItsAnalysesValueForValue) 
   std::int64_t analysis = 0;
   {
     Database db(current, OpenMode::ReadWrite);
-    const auto run = RunStore(db).create("tapsim", 1, "test", {{"gamma", "4"}});
+    const auto run = RunStore(db).create("tapsim", 1, "test", {{"gamma", "4"}}, {});
     const auto s0 = add_snapshot(db, run, 0), s1 = add_snapshot(db, run, 1);
     MetricStore store(db);
-    analysis = store.ensure_analysis("fstar=0,0.5", "v1").analysis_id;
+    analysis = store.ensure_analysis("fstar=0,0.5", "v1", {}).analysis_id;
     written = {sample_metrics(s0, analysis), sample_metrics(s1, analysis)};
     written[1].network.mean_degree = 0.1 + 0.2;  // a value of every bit pattern, not a copy
     written[1].polygons.pop_back();

@@ -29,7 +29,7 @@ TEST(Labels, TheSchemaAcceptsEveryRoleTheLibraryKnows) {
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
   RunStore runs(db);
   for (const std::string_view role : kRoles) {
-    const auto run = runs.create("tapsim", 1, "test", {{"role", std::string(role)}});
+    const auto run = runs.create("tapsim", 1, "test", {{"role", std::string(role)}}, {});
     EXPECT_NO_THROW(insert_label(db, run, role)) << role;
     EXPECT_TRUE(is_role(role));
   }
@@ -39,7 +39,7 @@ TEST(Labels, TheSchemaAndTheLibraryRefuseTheSameOtherRoles) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
   RunStore runs(db);
-  const auto run = runs.create("tapsim", 1, "test", {});
+  const auto run = runs.create("tapsim", 1, "test", {}, {});
   // Near misses of the real roles as well as a plain stranger: case, plural, a prefix.
   for (const std::string_view role : {"warmup", "Anneal", "measurements", "ref", ""}) {
     EXPECT_FALSE(is_role(role)) << role;

@@ -44,7 +44,7 @@ Snapshot sample_snapshot(std::int64_t run_id, std::int64_t seq) {
 TEST(SnapshotStore, RoundTripIsBitExact) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
-  const auto run = RunStore(db).create("tapsim", 1, "test", {{"gamma", "4"}});
+  const auto run = RunStore(db).create("tapsim", 1, "test", {{"gamma", "4"}}, {});
   SnapshotStore store(db);
   const Snapshot in = sample_snapshot(run, 0);
   const auto id = store.write(in);
@@ -73,7 +73,7 @@ TEST(SnapshotStore, RoundTripIsBitExact) {
 TEST(SnapshotStore, PeriodicBoxPressureAndZComeBack) {
   TempDir dir;
   Database db(dir.file("p.db"), OpenMode::ReadWrite);
-  const auto run = RunStore(db).create("compress", 1, "test", {{"n", "3"}});
+  const auto run = RunStore(db).create("compress", 1, "test", {{"n", "3"}}, {});
   SnapshotStore store(db);
   Snapshot in = sample_snapshot(run, 1);
   in.meta.box_height = 13.39;
@@ -93,7 +93,7 @@ TEST(SnapshotStore, PeriodicBoxPressureAndZComeBack) {
 TEST(SnapshotStore, NegativeZeroComesBackAsZero) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
-  const auto run = RunStore(db).create("tapsim", 1, "test", {});
+  const auto run = RunStore(db).create("tapsim", 1, "test", {}, {});
   SnapshotStore store(db);
   Snapshot in = sample_snapshot(run, 0);
   in.particles[0].theta = -0.0;
@@ -105,7 +105,7 @@ TEST(SnapshotStore, NegativeZeroComesBackAsZero) {
 TEST(SnapshotStore, AFailedWriteLeavesNoPartialSnapshot) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
-  const auto run = RunStore(db).create("tapsim", 1, "test", {});
+  const auto run = RunStore(db).create("tapsim", 1, "test", {}, {});
   SnapshotStore store(db);
   Snapshot bad = sample_snapshot(run, 1);
   bad.contacts.push_back(bad.contacts.front());  // duplicate primary key: fails at the end
@@ -122,7 +122,7 @@ TEST(SnapshotStore, LastIsTheHighestSeqAndWriteFinalFinishesTheRun) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
   RunStore runs(db);
-  const auto run = runs.create("tapsim", 1, "test", {});
+  const auto run = runs.create("tapsim", 1, "test", {}, {});
   SnapshotStore store(db);
   store.write(sample_snapshot(run, 0));
   store.write(sample_snapshot(run, 1));
@@ -140,12 +140,12 @@ TEST(RunStore, FindsARunByExactlyItsParameters) {
   RunStore runs(db);
   const Params a{{"gamma", "4"}, {"n", "512"}};
   const Params b{{"gamma", "4.5"}, {"n", "512"}};
-  const auto id_a = runs.create("tapsim", 1, "test", a);
-  runs.create("tapsim", 1, "test", b);
-  EXPECT_EQ(runs.find("tapsim", a)->run_id, id_a);
+  const auto id_a = runs.create("tapsim", 1, "test", a, {});
+  runs.create("tapsim", 1, "test", b, {});
+  EXPECT_EQ(runs.find("tapsim", a, "")->run_id, id_a);
   EXPECT_EQ(runs.params(id_a), a);
-  EXPECT_FALSE(runs.find("tapsim", Params{{"gamma", "4"}}).has_value());
-  EXPECT_FALSE(runs.find("compress", a).has_value());
+  EXPECT_FALSE(runs.find("tapsim", Params{{"gamma", "4"}}, "").has_value());
+  EXPECT_FALSE(runs.find("compress", a, "").has_value());
   EXPECT_EQ(params_key(a), "gamma=4;n=512");
 }
 
@@ -153,10 +153,12 @@ TEST(RunStore, FindsTheRunsOfAToolWithOneParameterValue) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
   RunStore runs(db);
-  const auto first = runs.create("import", 0, "test", {{"content_sha256", "ab"}, {"files", "x"}});
-  runs.create("import", 0, "test", {{"content_sha256", "cd"}});
-  runs.create("tapsim", 1, "test", {{"content_sha256", "ab"}});
-  const auto second = runs.create("import", 0, "test", {{"content_sha256", "ab"}, {"files", "y"}});
+  const auto first =
+      runs.create("import", 0, "test", {{"content_sha256", "ab"}, {"files", "x"}}, {});
+  runs.create("import", 0, "test", {{"content_sha256", "cd"}}, {});
+  runs.create("tapsim", 1, "test", {{"content_sha256", "ab"}}, {});
+  const auto second =
+      runs.create("import", 0, "test", {{"content_sha256", "ab"}, {"files", "y"}}, {});
   const auto found = runs.find_by_param("import", "content_sha256", "ab");
   ASSERT_EQ(found.size(), 2U);
   EXPECT_EQ(found[0].run_id, first);
@@ -168,7 +170,7 @@ TEST(RunStore, ClaimRefusesARunOwnedByALiveProcessOnThisHost) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
   RunStore runs(db);
-  const auto id = runs.create("tapsim", 1, "test", {});
+  const auto id = runs.create("tapsim", 1, "test", {}, {});
   // The parent process (the test runner's parent) is alive: pretend it owns the run.
   Statement up(db, "UPDATE runs SET pid = ? WHERE run_id = ?");
   up.bind(1, static_cast<std::int64_t>(getppid())).bind(2, id);
@@ -187,7 +189,7 @@ TEST(RunStore, ClaimOfARunFinishedMeanwhileTakesNothingOver) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
   RunStore runs(db);
-  const auto id = runs.create("tapsim", 1, "test", {});
+  const auto id = runs.create("tapsim", 1, "test", {}, {});
   const std::int64_t dead = std::numeric_limits<int>::max();
   Statement up(db, "UPDATE runs SET pid = ? WHERE run_id = ?");
   up.bind(1, dead).bind(2, id);

@@ -53,7 +53,7 @@ inline std::int64_t synthetic_run(store::Database& db, double gamma, int taps,
                                   int n_particles = 6) {
   store::Params params = {{"gamma", std::to_string(gamma)}, {"taps", std::to_string(taps)}};
   if (init_run != 0) params["init-run"] = std::to_string(init_run);
-  const auto run = store::RunStore(db).create("tapsim", 1, "test", params);
+  const auto run = store::RunStore(db).create("tapsim", 1, "test", params, {});
   store::SnapshotStore snaps(db);
   for (int seq = 0; seq <= taps; ++seq) {
     const auto s = synthetic_snapshot(run, seq, gamma, n_particles);
@@ -68,7 +68,7 @@ inline std::int64_t synthetic_run(store::Database& db, double gamma, int taps,
 /// Metric rows of every snapshot of `run` under the analysis with key `params`.
 inline void synthetic_metrics(store::Database& db, std::int64_t run, const std::string& params) {
   store::MetricStore metrics(db);
-  const auto analysis = metrics.ensure_analysis(params, "test").analysis_id;
+  const auto analysis = metrics.ensure_analysis(params, "test", {}).analysis_id;
   std::vector<store::SnapshotMetrics> batch;
   for (const auto& meta : store::SnapshotStore(db).list(run)) {
     store::SnapshotMetrics m;

@@ -10,7 +10,7 @@
 
 #include "gn/app/output.hpp"
 #include "gn/core/error.hpp"
-#include "gn/core/version.hpp"
+#include "gn/provenance/identity.hpp"
 
 namespace gn::app {
 
@@ -53,8 +53,9 @@ bool parse_command_line(int argc, char** argv, const ToolText& tool, SharedOptio
                         po::variables_map& vm) {
   po::options_description general(fmt::format("{} options", tool.name));
   general.add_options()("help,h", "show this help and exit")(
-      "version", "show the version and exit")("db", po::value(&shared.db)->default_value(shared.db),
-                                              "results database (SQLite)")(
+      "version", "show the version and the identities of the code (model, analysis, build)")(
+      "identity", "print the model identity alone (what this tool's runs record) and exit")(
+      "db", po::value(&shared.db)->default_value(shared.db), "results database (SQLite)")(
       "config", po::value<std::string>(), "read options from FILE (name = value lines)")(
       "resume", strict_value("resume", shared.resume),
       "resume the unfinished run RUN_ID with its stored parameters")(
@@ -75,7 +76,12 @@ bool parse_command_line(int argc, char** argv, const ToolText& tool, SharedOptio
     return false;
   }
   if (vm.count("version")) {
-    write_stdout(fmt::format("{} {}\n", tool.name, code_version()));
+    write_stdout(fmt::format("{} {}\n{}", tool.name, provenance::code_version(),
+                             provenance::version_lines()));
+    return false;
+  }
+  if (vm.count("identity")) {
+    write_stdout(fmt::format("{}\n", provenance::model_identity()));
     return false;
   }
   if (vm.count("config")) {

@@ -150,18 +150,35 @@ std::int64_t Database::last_insert_rowid() const { return sqlite3_last_insert_ro
 std::int64_t Database::changes() const { return sqlite3_changes64(db_); }
 
 void Database::unstamped_schema(std::int64_t objects) {
-  // Guess the version from the newest migration whose first table exists.
+  // Guess the version from the newest migration whose first new table (CREATE TABLE t) or
+  // column (ALTER TABLE t ADD COLUMN c), whichever comes first, exists.
+  const auto word_after = [](std::string_view sql, std::size_t at) {
+    return std::string(sql.substr(at, sql.find_first_of(" (;", at) - at));
+  };
   std::int64_t guess = 0;
   for (std::size_t k = 0; k < detail::migrations().size(); ++k) {
     const std::string_view sql = detail::migrations()[k];
-    const auto at = sql.find("CREATE TABLE ");
-    if (at == std::string_view::npos) continue;
-    const auto name_begin = at + std::string_view("CREATE TABLE ").size();
-    const std::string table(
-        sql.substr(name_begin, sql.find_first_of(" (", name_begin) - name_begin));
-    Statement st(*this, "SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name = ?");
-    st.bind(1, std::string_view(table));
-    if (st.step() && st.column_int(0) > 0) guess = static_cast<std::int64_t>(k) + 1;
+    constexpr std::string_view kCreate = "CREATE TABLE ", kAlter = "ALTER TABLE ",
+                               kAdd = " ADD COLUMN ";
+    const auto create = sql.find(kCreate);
+    auto alter = sql.find(kAlter);
+    while (alter != std::string_view::npos &&
+           sql.substr(0, sql.find(';', alter)).find(kAdd, alter) == std::string_view::npos)
+      alter = sql.find(kAlter, alter + 1);
+    if (create == std::string_view::npos && alter == std::string_view::npos) continue;
+    bool found = false;
+    if (alter < create) {
+      const std::string table = word_after(sql, alter + kAlter.size());
+      const std::string column = word_after(sql, sql.find(kAdd, alter) + kAdd.size());
+      Statement st(*this, "SELECT count(*) FROM pragma_table_info(?) WHERE name = ?");
+      st.bind(1, std::string_view(table)).bind(2, std::string_view(column));
+      found = st.step() && st.column_int(0) > 0;
+    } else {
+      Statement st(*this, "SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name = ?");
+      st.bind(1, std::string_view(word_after(sql, create + kCreate.size())));
+      found = st.step() && st.column_int(0) > 0;
+    }
+    if (found) guess = static_cast<std::int64_t>(k) + 1;
   }
   usage_error(
       "database '{}' has {} schema objects but user_version 0, so its schema version is unknown "

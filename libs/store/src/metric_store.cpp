@@ -9,19 +9,34 @@
 namespace gn::store {
 namespace {
 
-constexpr const char* kAnalysisColumns = "analysis_id, params, created_at, code_version";
+constexpr const char* kAnalysisColumns =
+    "analysis_id, params, created_at, code_version, analysis_identity, build";
 
 AnalysisRecord read_analysis(const Statement& st) {
-  return {st.column_int(0), st.column_text(1), st.column_text(2), st.column_text(3)};
+  return {st.column_int(0),  st.column_text(1), st.column_text(2),
+          st.column_text(3), st.column_text(4), st.column_text(5)};
 }
 
 }  // namespace
 
-std::optional<AnalysisRecord> MetricStore::find_analysis(const std::string& params) {
-  Statement st(db_, fmt::format("SELECT {} FROM analyses WHERE params = ?", kAnalysisColumns));
-  st.bind(1, std::string_view(params));
+std::optional<AnalysisRecord> MetricStore::find_analysis(const std::string& params,
+                                                         const std::string& analysis_identity) {
+  Statement st(db_, fmt::format("SELECT {} FROM analyses WHERE params = ? AND analysis_identity = "
+                                "? AND analysis_identity <> 'unknown'",
+                                kAnalysisColumns));
+  st.bind(1, std::string_view(params)).bind(2, std::string_view(analysis_identity));
   if (!st.step()) return std::nullopt;
   return read_analysis(st);
+}
+
+std::vector<AnalysisRecord> MetricStore::find_all_analyses(const std::string& params) {
+  Statement st(db_,
+               fmt::format("SELECT {} FROM analyses WHERE params = ? ORDER BY analysis_id DESC",
+                           kAnalysisColumns));
+  st.bind(1, std::string_view(params));
+  std::vector<AnalysisRecord> out;
+  while (st.step()) out.push_back(read_analysis(st));
+  return out;
 }
 
 std::optional<AnalysisRecord> MetricStore::get_analysis(std::int64_t analysis_id) {
@@ -39,12 +54,16 @@ std::vector<AnalysisRecord> MetricStore::analyses() {
 }
 
 AnalysisRecord MetricStore::ensure_analysis(const std::string& params,
-                                            const std::string& code_version) {
+                                            const std::string& code_version,
+                                            const CodeIdentity& code) {
   Transaction tx(db_);
-  if (auto found = find_analysis(params)) return *found;
-  Statement st(db_, "INSERT INTO analyses (params, created_at, code_version) VALUES (?, ?, ?)");
+  if (auto found = find_analysis(params, code.identity)) return *found;
+  Statement st(db_,
+               "INSERT INTO analyses (params, created_at, code_version, analysis_identity, build)"
+               " VALUES (?, ?, ?, ?, ?)");
   st.bind(1, std::string_view(params)).bind(2, std::string_view(utc_now()));
-  st.bind(3, std::string_view(code_version));
+  st.bind(3, std::string_view(code_version)).bind(4, std::string_view(code.identity));
+  st.bind(5, std::string_view(code.build));
   st.run();
   const std::int64_t id = db_.last_insert_rowid();
   tx.commit();

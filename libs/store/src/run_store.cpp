@@ -58,7 +58,7 @@ namespace {
 
 constexpr const char* kRunColumns =
     "run_id, tool, uuid, seed, code_version, created_at, finished_at, status, params_key, host, "
-    "pid";
+    "pid, model_identity, build";
 
 RunRecord read_run(const Statement& st) {
   RunRecord r;
@@ -73,6 +73,8 @@ RunRecord read_run(const Statement& st) {
   r.params_key = st.column_text(8);
   r.host = st.column_text(9);
   r.pid = st.column_int(10);
+  r.model_identity = st.column_text(11);
+  r.build = st.column_text(12);
   return r;
 }
 
@@ -84,20 +86,23 @@ bool process_alive(std::int64_t pid) {
 }  // namespace
 
 std::int64_t RunStore::create(const std::string& tool, std::int64_t seed,
-                              const std::string& code_version, const Params& params) {
+                              const std::string& code_version, const Params& params,
+                              const CodeIdentity& code) {
   Transaction tx(db_);
   // Under the write lock: a twin command that chose "new run" at the same moment finds this
   // one (or this one finds the twin's) instead of both starting the same run.
-  if (const auto twin = find(tool, params))
+  if (const auto twin = find(tool, params, code.identity))
     runtime_error(
         "run {} with the same parameters was started meanwhile (process {} on {}, "
         "status '{}'); not starting it twice",
         twin->run_id, twin->pid, twin->host, twin->status);
-  Statement ins(db_,
-                "INSERT INTO runs (tool, uuid, seed, code_version, created_at, status, params_key,"
-                " host, pid) VALUES (?, ?, ?, ?, ?, 'running', ?, ?, ?)");
+  Statement ins(
+      db_,
+      "INSERT INTO runs (tool, uuid, seed, code_version, created_at, status, params_key,"
+      " host, pid, model_identity, build) VALUES (?, ?, ?, ?, ?, 'running', ?, ?, ?, ?, ?)");
   ins.bind(1, tool).bind(2, make_uuid()).bind(3, seed).bind(4, code_version).bind(5, utc_now());
   ins.bind(6, params_key(params)).bind(7, host_name()).bind(8, static_cast<std::int64_t>(getpid()));
+  ins.bind(9, code.identity).bind(10, code.build);
   ins.run();
   const std::int64_t id = db_.last_insert_rowid();
   Statement par(db_, "INSERT INTO run_params (run_id, name, value) VALUES (?, ?, ?)");
@@ -109,13 +114,25 @@ std::int64_t RunStore::create(const std::string& tool, std::int64_t seed,
   return id;
 }
 
-std::optional<RunRecord> RunStore::find(const std::string& tool, const Params& params) {
-  Statement st(db_, fmt::format("SELECT {} FROM runs WHERE tool = ? AND params_key = ? "
+std::optional<RunRecord> RunStore::find(const std::string& tool, const Params& params,
+                                        const std::string& model_identity) {
+  Statement st(db_, fmt::format("SELECT {} FROM runs WHERE tool = ? AND params_key = ? AND "
+                                "model_identity = ? AND model_identity <> 'unknown' "
                                 "ORDER BY run_id DESC LIMIT 1",
                                 kRunColumns));
-  st.bind(1, tool).bind(2, params_key(params));
+  st.bind(1, tool).bind(2, params_key(params)).bind(3, model_identity);
   if (!st.step()) return std::nullopt;
   return read_run(st);
+}
+
+std::vector<RunRecord> RunStore::find_all(const std::string& tool, const Params& params) {
+  Statement st(db_, fmt::format("SELECT {} FROM runs WHERE tool = ? AND params_key = ? "
+                                "ORDER BY run_id DESC",
+                                kRunColumns));
+  st.bind(1, tool).bind(2, params_key(params));
+  std::vector<RunRecord> out;
+  while (st.step()) out.push_back(read_run(st));
+  return out;
 }
 
 std::vector<RunRecord> RunStore::find_by_param(const std::string& tool, const std::string& name,

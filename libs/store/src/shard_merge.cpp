@@ -23,7 +23,7 @@ enum class Role {
   RunChild,       ///< rows of a run (run_id), identified by their primary key
   Snapshot,       ///< snapshots: by (run, seq); snapshot_id is the target's
   SnapshotChild,  ///< rows of a snapshot (snapshot_id), copied with new snapshots only
-  Analysis,       ///< analyses: by params; analysis_id is the target's
+  Analysis,       ///< analyses: by (params, analysis identity); analysis_id is the target's
   Metric,         ///< network_metrics: by (snapshot, analysis)
   MetricChild,    ///< rows of a (snapshot, analysis), copied with new metric rows only
 };
@@ -197,10 +197,12 @@ void merge_runs(Database& db, const std::string& shard, MergeCounts& counts) {
   Statement conflict(db,
                      "SELECT x.uuid FROM temp.s_runs x JOIN main.runs r USING (uuid) WHERE "
                      "x.tool IS NOT r.tool OR x.seed IS NOT r.seed OR x.params_key IS NOT "
-                     "r.params_key LIMIT 1");
+                     "r.params_key OR x.model_identity IS NOT r.model_identity LIMIT 1");
   if (conflict.step())
-    usage_error("shard '{}': run {} has other parameters than the run of that uuid in '{}'", shard,
-                conflict.column_text(0), db.path());
+    usage_error(
+        "shard '{}': run {} has other parameters or another model identity than the run of that "
+        "uuid in '{}'",
+        shard, conflict.column_text(0), db.path());
 
   // A run the target has as running and the shard as finished: the shard's row wins (status,
   // finished_at, phi_J, the host that finished it); run_id, uuid and params_key are the target's.
@@ -259,15 +261,17 @@ void merge_snapshots(Database& db, const std::string& shard, MergeCounts& counts
   }
 }
 
-/// Analyses by parameters, then the metric rows of (snapshot, analysis) pairs the target lacks.
+/// Analyses by parameters and analysis identity (two analyses of one key made by different
+/// code stay two), then the metric rows of (snapshot, analysis) pairs the target lacks.
 void merge_metrics(Database& db, MergeCounts& counts) {
   counts.analyses += run_changes(
       db, insert_from_stage(db, "analyses", {}, "analysis_id",
-                            "WHERE x.params NOT IN (SELECT params FROM main.analyses) ORDER BY "
+                            "WHERE NOT EXISTS (SELECT 1 FROM main.analyses t WHERE t.params = "
+                            "x.params AND t.analysis_identity = x.analysis_identity) ORDER BY "
                             "x.analysis_id"));
   db.exec(
       "INSERT INTO temp.m_analysis SELECT x.analysis_id, a.analysis_id FROM temp.s_analyses x "
-      "JOIN main.analyses a USING (params)");
+      "JOIN main.analyses a USING (params, analysis_identity)");
   db.exec(
       "INSERT INTO temp.m_metric SELECT x.snapshot_id, x.analysis_id, s.new, a.new FROM "
       "temp.s_network_metrics x JOIN temp.m_snapshot s ON s.old = x.snapshot_id JOIN "

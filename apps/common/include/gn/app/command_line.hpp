@@ -110,7 +110,7 @@ boost::program_options::options_description run_param_options(const char* captio
 
 /// Parses argv, then the --config FILE if given (the command line wins), into `shared`, the
 /// tool's own options `extra` and its run parameters `params`; `vm` receives every value.
-/// Returns false when --help or --version was printed: the tool exits with 0.
+/// Returns false when --help, --version or --identity was printed: the tool exits with 0.
 bool parse_command_line(int argc, char** argv, const ToolText& tool, SharedOptions shared,
                         const boost::program_options::options_description& extra,
                         const boost::program_options::options_description& params,

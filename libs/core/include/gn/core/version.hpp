@@ -1,4 +1,4 @@
-// Code version recorded with every run.
+// The project version (the commit and the identities of the code: gn/provenance/identity.hpp).
 #pragma once
 
 #include <string_view>
@@ -7,7 +7,5 @@ namespace gn {
 
 /// Project version, e.g. "0.1.0".
 std::string_view version();
-/// Version plus the git commit the binary was built from, e.g. "0.1.0+g1a2b3c4".
-std::string_view code_version();
 
 }  // namespace gn

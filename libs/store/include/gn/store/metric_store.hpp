@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gn/store/database.hpp"
+#include "gn/store/run_store.hpp"
 
 namespace gn::store {
 
@@ -19,6 +20,8 @@ struct AnalysisRecord {
   std::string params;  ///< canonical parameter key
   std::string created_at;
   std::string code_version;
+  std::string analysis_identity;  ///< of the gn::network that made it (008_provenance.sql)
+  std::string build;              ///< commit and dirty mark of the netan that created it
 };
 
 /// One `network_metrics` row (without the keys).
@@ -77,13 +80,19 @@ class MetricStore {
  public:
   explicit MetricStore(Database& db) : db_(db) {}
 
-  /// The analysis with exactly this canonical parameter key, if any.
-  [[nodiscard]] std::optional<AnalysisRecord> find_analysis(const std::string& params);
+  /// The analysis with exactly this canonical parameter key made by `analysis_identity`, if
+  /// any. 'unknown' (an analysis made before identities were recorded) matches nothing.
+  [[nodiscard]] std::optional<AnalysisRecord> find_analysis(const std::string& params,
+                                                            const std::string& analysis_identity);
+  /// Every analysis with this key, whatever made it, newest first.
+  [[nodiscard]] std::vector<AnalysisRecord> find_all_analyses(const std::string& params);
   [[nodiscard]] std::optional<AnalysisRecord> get_analysis(std::int64_t analysis_id);
   /// Every analysis, by id.
   [[nodiscard]] std::vector<AnalysisRecord> analyses();
-  /// The analysis with this key, created (with the current time) if there is none.
-  AnalysisRecord ensure_analysis(const std::string& params, const std::string& code_version);
+  /// The analysis with this key and code.identity, created (with the current time) if there is
+  /// none.
+  AnalysisRecord ensure_analysis(const std::string& params, const std::string& code_version,
+                                 const CodeIdentity& code);
 
   /// Ids of the snapshots (of `run_id`, or of every run) without metrics for the analysis,
   /// ascending.

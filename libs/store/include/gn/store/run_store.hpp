@@ -30,6 +30,16 @@ struct RunRecord {
   std::string params_key;
   std::string host;
   std::int64_t pid = 0;
+  std::string model_identity;  ///< of the gn::dem that made it (schemas/008_provenance.sql)
+  std::string build;           ///< commit and dirty mark of the binary that created it
+};
+
+/// The code a run or an analysis is made with: its identity (runs: the model, analyses: the
+/// analysis; what decides whether a stored one may be continued or reused) and the build
+/// (recorded only). What the tools pass is gn::provenance's.
+struct CodeIdentity {
+  std::string identity;
+  std::string build;
 };
 
 /// The roles a run can have in its sweep: the values that sweep_runs.role takes. The schema's
@@ -48,12 +58,17 @@ class RunStore {
   explicit RunStore(Database& db) : db_(db) {}
 
   /// Inserts a new run with status 'running', owned by this process. Returns its id. Throws
-  /// RuntimeError if a run of `tool` with these parameters exists by then (checked under the
-  /// write lock: two identical commands started together must not both start it).
+  /// RuntimeError if a run of `tool` with these parameters and this model identity exists by
+  /// then (checked under the write lock: two identical commands started together must not both
+  /// start it).
   std::int64_t create(const std::string& tool, std::int64_t seed, const std::string& code_version,
-                      const Params& params);
-  /// The most recent run of `tool` with exactly these parameters, if any.
-  [[nodiscard]] std::optional<RunRecord> find(const std::string& tool, const Params& params);
+                      const Params& params, const CodeIdentity& code);
+  /// The most recent run of `tool` with exactly these parameters made by `model_identity`, if
+  /// any. 'unknown' (a run made before identities were recorded) matches nothing.
+  [[nodiscard]] std::optional<RunRecord> find(const std::string& tool, const Params& params,
+                                              const std::string& model_identity);
+  /// Every run of `tool` with exactly these parameters, whatever made it, newest first.
+  [[nodiscard]] std::vector<RunRecord> find_all(const std::string& tool, const Params& params);
   /// Every run of `tool` with the parameter `name` = `value`, oldest first.
   [[nodiscard]] std::vector<RunRecord> find_by_param(const std::string& tool,
                                                      const std::string& name,

@@ -35,11 +35,14 @@ void check_shard(const std::string& path);
 
 /// Merges `shards` into `target` in one transaction (a failure or a kill leaves the target as
 /// it was). Runs are identified by uuid, snapshots by (run uuid, seq), analyses by their
-/// parameters, metric rows by (snapshot, analysis); what the target has already is kept and not
-/// copied again, so merging a shard twice or overlapping shards adds nothing. Ids are the
-/// target's: run, snapshot and analysis ids are remapped, init-run parameters with them. A run
+/// parameters and analysis identity, metric rows by (snapshot, analysis); every column is
+/// carried, the identities of the code included. Runs of the same parameters made by different
+/// models have different uuids and stay apart, as in one database; what the target has already is
+/// kept and not copied again, so merging a shard twice or overlapping shards adds nothing. Ids are
+/// the target's: run, snapshot and analysis ids are remapped, init-run parameters with them. A run
 /// the target has as running and a shard has as finished becomes finished. A shard whose run
-/// has the uuid of a target run with other parameters, or whose snapshot differs from the
+/// has the uuid of a target run with other parameters or another model identity (a row edited
+/// by hand: a run is only ever continued by its model), or whose snapshot differs from the
 /// target's of the same (uuid, seq), is refused (UsageError). Call check_shard on every shard
 /// before opening the target, so that a bad shard is refused before the target is touched.
 /// `on_shard(k, n, path)` is called before shard k (1-based) of n.
