@@ -1,8 +1,10 @@
 # The rules of one preset (included by the Makefile when PRESET is set), from runs to report:
 #
 #   runs/*.run        one stamp per tapsim/compress run, holding its run id (the database is the
-#                     real cache: a finished run with the same parameters is not redone, an
-#                     unfinished one resumes, so interrupting and re-running make continues)
+#                     real cache: a finished run with the same parameters and model identity is
+#                     not redone, an unfinished one resumes, so interrupting and re-running make
+#                     continues; a tool of another model makes a new run, or stops with exit 2
+#                     at an unfinished run of the old one)
 #   analysis.stamp    netan analyze over the database (a no-op for analysed snapshots)
 #   labels.stamp      netan label: the sweep (SWEEP) and role of every run, and the transient
 #                     (the first DISCARD taps) of each measurement run
@@ -13,7 +15,7 @@
 #
 # Every target depends on exactly what it is made from; data/sweep.key holds the parameters that
 # are not in a file name (SWEEP, DISCARD, FIG2_GAMMA, the run list), rewritten only when they
-# change.
+# change; ids/* the identity of the code of each tool (below), likewise.
 include $(CURDIR)/presets.mk
 ifeq ($(filter $(PRESET),quick paper tiny),)
 $(error PRESET = '$(PRESET)': not a preset of presets.mk (quick, paper, tiny))
@@ -48,6 +50,20 @@ PY   := python3
 .PHONY: report runs analyze data figures
 .DELETE_ON_ERROR:
 
+# ---- the code ----------------------------------------------------------------------------------
+# ids/tapsim and ids/compress: the model identity their runs record, ids/netan the analysis
+# identity of its analyses (each tool's --identity; docs/ARCHITECTURE.md, "Provenance"), read at
+# every make and rewritten only when it changes. A stamp depends on the identity of the tool
+# that makes it, not on the binary: a rebuilt tool of another identity makes its runs or its
+# analysis again (beside the old ones), one of the same identity (a comment changed, a rebuild)
+# makes nothing.
+IDS := $(OUT)/ids
+read_identity = $(shell mkdir -p $(IDS); id=$$($(2) --identity 2>/dev/null) && test -n "$$id" && \
+  { test "$$(cat $(IDS)/$(1) 2>/dev/null)" = "$$id" || printf '%s\n' "$$id" > $(IDS)/$(1); })
+$(call read_identity,tapsim,$(TAPSIM))$(call read_identity,compress,$(COMPRESS))$(call read_identity,netan,$(NETAN))
+$(IDS)/%:
+	@echo "no identity of $* ($(BUILD) has no working $*): make -C pipeline tools" >&2; exit 1
+
 # ---- runs ---------------------------------------------------------------------------------------
 hash = $(shell printf '%s' '$(1)' | md5sum | cut -c1-10)
 TAPSIM_ARGS := --n $(N) --seed $(SEED) $(if $(NU),--nu $(NU)) $(TAPSIM_OPTS)
@@ -73,7 +89,7 @@ ANNEAL_STAMPS := $(foreach k,$(STAGES),$(call stage_stamp,$(k)))
 ANNEAL_LAST   := $(lastword $(ANNEAL_STAMPS))
 
 define anneal_rule
-$(call stage_stamp,$(1)): $(if $(filter 1,$(1)),,$(call stage_stamp,$(shell expr $(1) - 1))) | $(TAPSIM)
+$(call stage_stamp,$(1)): $(if $(filter 1,$(1)),,$(call stage_stamp,$(shell expr $(1) - 1))) $(IDS)/tapsim | $(TAPSIM)
 	$$(call run_tapsim,$(call stage_gamma,$(1)),$(call stage_taps,$(1)),$(if $(filter 1,$(1)),,--init-run $$$$(cat $$<)))
 endef
 $(foreach k,$(STAGES),$(eval $(call anneal_rule,$(k))))
@@ -83,7 +99,7 @@ $(foreach k,$(STAGES),$(eval $(call anneal_rule,$(k))))
 MEASURE_TAG := t$(TAPS)-$(call hash,$(TAPSIM_ARGS) $(ANNEAL))
 # Highest Gamma first: those taps are the slowest, so make -j starts them first.
 TAP_STAMPS  := $(foreach g,$(shell printf '%s\n' $(GAMMAS) | sort -g -r),$(RUNS)/tap-g$(g)-$(MEASURE_TAG).run)
-$(RUNS)/tap-g%-$(MEASURE_TAG).run: $(ANNEAL_LAST) | $(TAPSIM)
+$(RUNS)/tap-g%-$(MEASURE_TAG).run: $(ANNEAL_LAST) $(IDS)/tapsim | $(TAPSIM)
 	$(call run_tapsim,$*,$(TAPS),$(if $(ANNEAL_LAST),--init-run $$(cat $<)))
 
 # One compress run (periodic box, no gravity) per seed of COMPRESS_SEEDS, each with a snapshot
@@ -92,7 +108,7 @@ comma := ,
 compress_stamp = $(RUNS)/compress-n$(COMPRESS_N)-$(call hash,$(subst $(comma),_,$(COMPRESS_PHIS)) $(COMPRESS_MODE) $(1) $(COMPRESS_OPTS)).run
 COMPRESS_STAMP := $(foreach s,$(COMPRESS_SEEDS),$(call compress_stamp,$(s)))
 define compress_rule
-$(call compress_stamp,$(1)): | $(COMPRESS)
+$(call compress_stamp,$(1)): $(IDS)/compress | $(COMPRESS)
 	$$(call run_tool,compress seed $(1),$$(COMPRESS) --db $$(DB) --n $$(COMPRESS_N) --phi $$(COMPRESS_PHIS) --mode $$(COMPRESS_MODE) --seed $(1) $$(COMPRESS_OPTS))
 endef
 $(foreach s,$(COMPRESS_SEEDS),$(eval $(call compress_rule,$(s))))
@@ -106,7 +122,7 @@ $(shell mkdir -p $(DATA); test "$$(cat $(DATA)/sweep.key 2>/dev/null)" = '$(SWEE
 KEY := $(DATA)/sweep.key
 
 # ---- analysis and data --------------------------------------------------------------------------
-$(OUT)/analysis.stamp: $(RUN_STAMPS) | $(NETAN)
+$(OUT)/analysis.stamp: $(RUN_STAMPS) $(IDS)/netan | $(NETAN)
 	$(NETAN) analyze --db $(DB) --jobs $(JOBS) -q
 	@touch $@
 analyze: $(OUT)/analysis.stamp

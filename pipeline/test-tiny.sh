@@ -90,8 +90,8 @@ unfinished=$(sqlite3 "$db" "SELECT count(*) FROM runs WHERE status = 'running'")
 [ "$unfinished" -ge 1 ] || fail "the interrupt came too late to leave an unfinished run"
 "${mk2[@]}" -j 2 report > "$results.resumed.log" 2>&1 || { cat "$results.resumed.log"; fail "re-run failed"; }
 grep -q "resuming after snapshot" "$results.resumed.log" || fail "no run resumed"
-twice=$(sqlite3 "$db" "SELECT count(*) FROM (SELECT 1 FROM runs GROUP BY tool, params_key
-                                              HAVING count(*) > 1)")
+twice=$(sqlite3 "$db" "SELECT count(*) FROM (SELECT 1 FROM runs GROUP BY tool, params_key,
+                                              model_identity HAVING count(*) > 1)")
 [ "$twice" -eq 0 ] || fail "the re-run redid a run"
 [ "$(sqlite3 "$db" "SELECT count(*) FROM runs WHERE status = 'running'")" -eq 0 ] || fail "unfinished runs left"
 [ -s "$resume/tiny/report.html" ] || fail "no report after the resumed run"

@@ -13,18 +13,22 @@ for tool in tapsim netan; do
   [ -x "$GN_BUILD/apps/$tool/$tool" ] || { echo "slurm: no $GN_BUILD/apps/$tool/$tool (make -C pipeline tools)" >&2; exit 1; }
 done
 
-# The configuration every job reads (the jobs see the same sweep as this submission).
+# The configuration every job reads (the jobs see the same sweep as this submission), with the
+# identities of the tools' code: a build of another model or analysis is another sweep (its
+# tools would refuse or redo the runs of the shards; the .done files would hide that).
+GN_IDENTITIES="$("$GN_BUILD/apps/tapsim/tapsim" --identity) $("$GN_BUILD/apps/compress/compress" --identity 2>/dev/null || true) $("$GN_BUILD/apps/netan/netan" --identity)"
 {
   for v in GN_PRESET GN_PIPELINE GN_BUILD GN_SLURM_RESULTS GN_ANNEAL GN_GAMMAS GN_TAPS \
            GN_TAPSIM_ARGS GN_PROGRESS_EVERY GN_COMPRESS_SEEDS GN_COMPRESS_ARGS GN_ANNEAL_STAMPS \
-           GN_TAP_STAMPS GN_COMPRESS_STAMPS GN_SWEEP_ARGS; do
+           GN_TAP_STAMPS GN_COMPRESS_STAMPS GN_SWEEP_ARGS GN_IDENTITIES; do
     printf '%s=%q\n' "$v" "${!v}"
   done
 } > "$out/slurm/config.sh.tmp"
 if [ -e "$out/slurm/config.sh" ] && ! cmp -s "$out/slurm/config.sh" "$out/slurm/config.sh.tmp"; then
   # Another sweep in the same folder: its shards and stamps do not belong to this one.
   rm -f "$out/slurm/config.sh.tmp"
-  echo "slurm: $out holds another sweep of preset $GN_PRESET (other parameters or build);" \
+  echo "slurm: $out holds another sweep of preset $GN_PRESET (other parameters, or a build of" \
+       "another model or analysis identity: $GN_IDENTITIES);" \
        "remove it or set SLURM_RESULTS" >&2
   exit 2
 fi

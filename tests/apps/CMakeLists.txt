@@ -38,3 +38,9 @@ gn_add_test(shell_test SOURCES shell_test.cpp LIBS gn::store fmt::fmt)
 target_compile_definitions(shell_test PRIVATE GN_TAPSIM="$<TARGET_FILE:tapsim>"
   GN_NETAN="$<TARGET_FILE:netan>")
 add_dependencies(shell_test tapsim netan)
+# The identities of the code (docs/ARCHITECTURE.md, "Provenance"): what the tools refuse, reuse
+# and make anew when a row was made by another model or analysis.
+gn_add_test(provenance_cli_test SOURCES provenance_cli_test.cpp LIBS gn::store fmt::fmt)
+target_compile_definitions(provenance_cli_test PRIVATE GN_TAPSIM="$<TARGET_FILE:tapsim>"
+  GN_COMPRESS="$<TARGET_FILE:compress>" GN_NETAN="$<TARGET_FILE:netan>")
+add_dependencies(provenance_cli_test tapsim compress netan)
