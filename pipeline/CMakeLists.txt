@@ -21,5 +21,13 @@ if(GN_BUILD_TESTS)
               ${CMAKE_CURRENT_BINARY_DIR}/slurm-test)
     set_tests_properties(pipeline_slurm PROPERTIES TIMEOUT 900 LABELS slurm SKIP_RETURN_CODE 77
       COST 2000)
+    # A second build of a copy of the sources, changed in a comment, the physics and the
+    # polygon census, runs the tiny preset against this build's results (rebuild-test.sh). Not in
+    # the sanitizer build: it tests what the pipeline redoes. Alone: ctest -L rebuild.
+    add_test(NAME pipeline_rebuild
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rebuild-test.sh ${PROJECT_BINARY_DIR}
+              ${CMAKE_CURRENT_BINARY_DIR}/rebuild-test)
+    set_tests_properties(pipeline_rebuild PROPERTIES TIMEOUT 1500 LABELS rebuild
+      SKIP_RETURN_CODE 77 COST 1500)
   endif()
 endif()

@@ -155,6 +155,57 @@ TEST(ShardMerge, RefusesAShardThatDisagreesAndLeavesTheTargetAsItWas) {
   EXPECT_EQ(id_free_rows(target), before);
 }
 
+// Shards whose runs of the same parameters, and analyses of the same key, were made by code of
+// different identities: kept apart (runs are keyed by uuid, analyses by key and identity), each
+// with its identities and build and the metric rows of its own analysis. A run whose uuid the
+// target holds with another model is refused: only a hand edit gives one.
+TEST(ShardMerge, KeepsRunsAndAnalysesOfOtherIdentitiesApartAndCarriesTheIdentities) {
+  TempDir dir;
+  const std::string a = dir.file("a.db"), b = dir.file("b.db"), target = dir.file("t.db");
+  for (const auto& [path, digit] : {std::pair{a, 'a'}, std::pair{b, 'b'}}) {
+    Database db(path, OpenMode::ReadWrite);
+    const std::string build = std::string(12, digit);
+    const auto run =
+        synthetic_run(db, 2.0, 2, 0, true, 6, {fmt::format("dem-00000000000{}", digit), build});
+    synthetic_metrics(db, run, "fstar=0", {fmt::format("net-00000000000{}", digit), build});
+  }
+  Database db(target, OpenMode::ReadWrite);
+  merge_shards(db, {a, b});
+  {
+    Statement runs(db,
+                   "SELECT group_concat(model_identity || ' ' || build, ', ') FROM (SELECT * FROM "
+                   "runs ORDER BY run_id)");
+    ASSERT_TRUE(runs.step());
+    EXPECT_EQ(runs.column_text(0), "dem-00000000000a aaaaaaaaaaaa, dem-00000000000b bbbbbbbbbbbb");
+    EXPECT_EQ(scalar(db, "SELECT count(DISTINCT params_key) FROM runs"), 1);
+    Statement analyses(
+        db,
+        "SELECT group_concat(analysis_identity || ' ' || build, ', ') FROM (SELECT * "
+        "FROM analyses ORDER BY analysis_id)");
+    ASSERT_TRUE(analyses.step());
+    EXPECT_EQ(analyses.column_text(0),
+              "net-00000000000a aaaaaaaaaaaa, net-00000000000b bbbbbbbbbbbb");
+  }
+  // Each analysis holds the metrics of the snapshots of its own shard's run, 3 each.
+  EXPECT_EQ(scalar(db,
+                   "SELECT count(*) FROM network_metrics m JOIN analyses a USING (analysis_id) "
+                   "JOIN snapshots s USING (snapshot_id) JOIN runs r USING (run_id) WHERE "
+                   "substr(a.analysis_identity, -1) = substr(r.model_identity, -1)"),
+            6);
+  EXPECT_EQ(scalar(db, "SELECT count(*) FROM network_metrics"), 6);
+  EXPECT_EQ(merge_shards(db, {a, b}).runs, 0);  // merged again: nothing new
+
+  const std::string edited = dir.file("edited.db");
+  copy_database(a, edited);
+  {
+    Database e(edited, OpenMode::ReadWrite);
+    e.exec("UPDATE runs SET model_identity = 'dem-00000000000e'");
+  }
+  const auto before = id_free_rows(target);
+  EXPECT_THROW(merge_shards(db, {edited}), UsageError);  // the uuid of a's run, another model
+  EXPECT_EQ(id_free_rows(target), before);
+}
+
 TEST(ShardMerge, CheckRefusesForeignNewerOlderAndCorruptShards) {
   Sweep sw;
   auto variant = [&](const std::string& name, const std::string& sql) {

@@ -47,13 +47,18 @@ inline store::Snapshot synthetic_snapshot(std::int64_t run_id, std::int64_t seq,
   return s;
 }
 
+/// The identities of the code the synthetic rows are made with, unless a test names others.
+inline const store::CodeIdentity kFixtureModel = {"dem-00000000000f", "0123456789ab"};
+inline const store::CodeIdentity kFixtureAnalysis = {"net-00000000000f", "0123456789ab"};
+
 /// A run of `taps` + 1 snapshots (seq 0..taps); finished unless `finish` is false.
 inline std::int64_t synthetic_run(store::Database& db, double gamma, int taps,
                                   std::int64_t init_run = 0, bool finish = true,
-                                  int n_particles = 6) {
+                                  int n_particles = 6,
+                                  const store::CodeIdentity& model = kFixtureModel) {
   store::Params params = {{"gamma", std::to_string(gamma)}, {"taps", std::to_string(taps)}};
   if (init_run != 0) params["init-run"] = std::to_string(init_run);
-  const auto run = store::RunStore(db).create("tapsim", 1, "test", params, {});
+  const auto run = store::RunStore(db).create("tapsim", 1, "test", params, model);
   store::SnapshotStore snaps(db);
   for (int seq = 0; seq <= taps; ++seq) {
     const auto s = synthetic_snapshot(run, seq, gamma, n_particles);
@@ -66,9 +71,10 @@ inline std::int64_t synthetic_run(store::Database& db, double gamma, int taps,
 }
 
 /// Metric rows of every snapshot of `run` under the analysis with key `params`.
-inline void synthetic_metrics(store::Database& db, std::int64_t run, const std::string& params) {
+inline void synthetic_metrics(store::Database& db, std::int64_t run, const std::string& params,
+                              const store::CodeIdentity& code = kFixtureAnalysis) {
   store::MetricStore metrics(db);
-  const auto analysis = metrics.ensure_analysis(params, "test", {}).analysis_id;
+  const auto analysis = metrics.ensure_analysis(params, "test", code).analysis_id;
   std::vector<store::SnapshotMetrics> batch;
   for (const auto& meta : store::SnapshotStore(db).list(run)) {
     store::SnapshotMetrics m;
