@@ -1,4 +1,5 @@
-// netan analyze: every stored snapshot not yet analysed with these parameters -> metric tables.
+// netan analyze: every stored snapshot not yet analysed with these parameters and this analysis
+// identity -> metric tables.
 //
 // Parallelism (gn::app::ordered_parallel): each worker thread has its own read-only connection
 // (WAL lets readers run beside the writer) and takes the next snapshot as it becomes free; the
@@ -161,8 +162,9 @@ int analyze_command(int argc, char** argv) {
           argc, argv, opts,
           "Usage: netan analyze --db FILE [--run ID] [--fstar SPEC] [--bin-width W]\n"
           "                     [--contact-region R] [--force-region R] [--jobs N]\n"
-          "Analyses every stored snapshot not yet analysed with these parameters and writes the\n"
-          "metric tables (see docs/network.md). Periodic snapshots always use the whole box.\n"
+          "Analyses every stored snapshot not yet analysed with these parameters and this netan's\n"
+          "analysis identity (netan --identity) and writes the metric tables (see\n"
+          "docs/network.md). Periodic snapshots always use the whole box.\n"
           "Nothing on stdout; progress and messages on stderr (-q: only errors).\n\n",
           vm))
     return 0;
