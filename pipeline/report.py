@@ -112,6 +112,8 @@ class Sweep:
     compressed: list   # State, by increasing phi
     runs: list         # Run: the anneal stages in order, then by Gamma, then the references
     labels: dict = dataclasses.field(default_factory=dict)  # quantity -> its name
+    models: list = dataclasses.field(default_factory=list)  # model identities of the runs
+    analysis: str = ""  # the analysis identity of the metrics shown
 
 
 def estimate(row, stem):
@@ -169,10 +171,15 @@ def load(db, sweep_name, states_sql):
             runs.append(Run(role=r["role"], stage=int(r["stage"]), run_id=rid,
                             gamma=float(r["gamma"]), taps=row["taps"], wall_s=wall,
                             phi_j=row["phi_j"], params=params))
+        models = [m for (m,) in con.execute(
+            "SELECT DISTINCT model_identity FROM state_runs WHERE sweep = (SELECT sweep FROM cfg) "
+            "ORDER BY model_identity")]
+        analysis = con.execute("SELECT analysis_identity FROM analyses WHERE analysis_id = "
+                               "(SELECT max(analysis_id) FROM analyses)").fetchone()
     finally:
         con.close()
     return Sweep(db=db, tapped=states["tapped"], compressed=states["compressed"], runs=runs,
-                 labels=labels)
+                 labels=labels, models=models, analysis=analysis[0] if analysis else "")
 
 
 # ---- analysis -----------------------------------------------------------------------------------
@@ -544,6 +551,11 @@ def report_html(preset, sweep, analysis, figures):
         "independent), is shown beside it. A value the protocol sets (a requested φ) has no "
         "CI.</p>",
         tap_model(sweep.runs),
+        "<p>Made by the model " + html.escape(", ".join(sweep.models) or "—") +
+        (" (<strong>more than one: states never pool two models, but the sweep mixes them</strong>)"
+         if len(sweep.models) > 1 else "") +
+        "; metrics of the analysis " + html.escape(sweep.analysis or "—") +
+        " (identities: <code>docs/ARCHITECTURE.md</code>).</p>",
         "<h2>The branch test: equal φ on the two sides of the minimum</h2>",
         key_test_html(sweep, analysis),
         stationarity_note(sweep.tapped, analysis.checks), capped_note(sweep.tapped),

@@ -1,7 +1,7 @@
 -- granular-networks results database: what a state is and which quantities it has, defined once.
 -- gn::store applies this file after the migrations (schemas/0*.sql), in the same transaction, and
 -- then creates the two wide views at the end of this file from the rows of `quantities`; it
--- computes the table state_statistics (schemas/008_statistics.sql) from `state_values` whenever a
+-- computes the table state_statistics (schemas/009_statistics.sql) from `state_values` whenever a
 -- tool changes what a state holds (netan analyze, label, transient, merge, statistics). netan
 -- summary, the pipeline's SQL, its report, the scripts and users' queries all read these.
 -- A change to this file comes with a new migration (it may hold only a comment), so that every
@@ -14,7 +14,8 @@
 --   * An imported state is one netan import run: its frames pooled, none discarded unless netan
 --     label gives it a discard.
 --   * A compressed state is the k-th requested phi (seq k) of every compress run with the same
---     parameters but the seed: the packings of one phi pooled over the seeds.
+--     parameters but the seed, made by the same model (runs.model_identity): the packings of one
+--     phi pooled over the seeds, never over two models.
 --   * Statistics of a state's quantity, over its snapshots in order of run and seq: n, mean,
 --     sample variance, the paper's 95% CI 1.96 s/sqrt(n) (ci_paper), the integrated
 --     autocorrelation time tau (Sokal's automatic window), n_eff = n / (2 tau) and the 95% CI that
@@ -45,14 +46,15 @@ CREATE VIEW analysed_states AS
     ON c.snapshot_id = m.snapshot_id AND c.analysis_id = m.analysis_id AND c.fstar = -1;
 
 -- The state of every run: state_kind 'tapped', 'imported' or 'compressed', state_run (the run;
--- for a compressed state the lowest run_id of the runs it pools with), the transient discard,
--- the run's sweep, role and stage (netan label) and its Gamma (0 unless tapsim).
+-- for a compressed state the lowest run_id of the runs of the same model it pools with), the
+-- transient discard, the run's sweep, role and stage (netan label), its Gamma (0 unless
+-- tapsim) and the identity of the model that made it.
 CREATE VIEW state_runs AS
   SELECT r.run_id, r.tool,
          CASE r.tool WHEN 'tapsim' THEN 'tapped' WHEN 'import' THEN 'imported'
            ELSE 'compressed' END AS state_kind,
          CASE WHEN r.tool IN ('tapsim', 'import') THEN r.run_id
-           ELSE min(r.run_id) OVER (PARTITION BY r.tool,
+           ELSE min(r.run_id) OVER (PARTITION BY r.tool, r.model_identity,
                   replace(';' || r.params_key || ';', ';seed=' || r.seed || ';', ';')) END
            AS state_run,
          CASE r.tool WHEN 'tapsim' THEN coalesce(l.discard, 500)
@@ -60,7 +62,8 @@ CREATE VIEW state_runs AS
          l.sweep, l.role, l.stage,
          CASE r.tool WHEN 'tapsim' THEN (SELECT CAST(p.value AS REAL) FROM run_params p
                                          WHERE p.run_id = r.run_id AND p.name = 'gamma')
-           ELSE 0.0 END AS run_gamma
+           ELSE 0.0 END AS run_gamma,
+         r.model_identity
   FROM runs r LEFT JOIN sweep_runs l ON l.run_id = r.run_id;
 
 -- The snapshots of every state after its transient, per analysis (state_seq: 0 for tapped and

@@ -1,4 +1,5 @@
-// netan analyze: every stored snapshot not yet analysed with these parameters -> metric tables.
+// netan analyze: every stored snapshot not yet analysed with these parameters and this analysis
+// identity -> metric tables.
 //
 // Parallelism (gn::app::ordered_parallel): each worker thread has its own read-only connection
 // (WAL lets readers run beside the writer) and takes the next snapshot as it becomes free; the
@@ -26,9 +27,9 @@
 #include "gn/app/ordered_parallel.hpp"
 #include "gn/app/progress.hpp"
 #include "gn/core/error.hpp"
-#include "gn/core/version.hpp"
 #include "gn/network/force_networks.hpp"
 #include "gn/network/snapshot_analysis.hpp"
+#include "gn/provenance/identity.hpp"
 #include "gn/store/metric_store.hpp"
 #include "gn/store/run_store.hpp"
 #include "gn/store/snapshot_store.hpp"
@@ -162,8 +163,9 @@ int analyze_command(int argc, char** argv) {
           argc, argv, opts,
           "Usage: netan analyze --db FILE [--run ID] [--fstar SPEC] [--bin-width W]\n"
           "                     [--contact-region R] [--force-region R] [--jobs N]\n"
-          "Analyses every stored snapshot not yet analysed with these parameters and writes the\n"
-          "metric tables (see docs/network.md). Periodic snapshots always use the whole box.\n"
+          "Analyses every stored snapshot not yet analysed with these parameters and this netan's\n"
+          "analysis identity (netan --identity) and writes the metric tables (see\n"
+          "docs/network.md). Periodic snapshots always use the whole box.\n"
           "Nothing on stdout; progress and messages on stderr (-q: only errors).\n\n",
           vm))
     return 0;
@@ -187,7 +189,20 @@ int analyze_command(int argc, char** argv) {
     usage_error("--run {}: database '{}' has no run {}", *run, db_path, *run);
   store::MetricStore metrics(db);
   const std::string key = params.key();
-  std::optional<store::AnalysisRecord> analysis = metrics.find_analysis(key);
+  // An analysis is its parameters and the analysis identity of the code: the results of
+  // another (or of an 'unknown' one, made before identities were recorded) are never reused;
+  // they stay beside a new analysis of every snapshot.
+  const std::string identity(provenance::analysis_identity());
+  const std::vector<store::AnalysisRecord> same_params = metrics.find_all_analyses(key);
+  for (const store::AnalysisRecord& a : same_params) {
+    if (!provenance::readable_analysis_identity(a.analysis_identity))
+      usage_error(
+          "analysis {} in '{}' has the analysis identity {}, which is not one this netan reads "
+          "('{}' and {} hex digits, or '{}'); restore it or use another --db",
+          a.analysis_id, db_path, gn::quoted(a.analysis_identity), provenance::kAnalysisPrefix,
+          provenance::kDigits, provenance::kUnknown);
+  }
+  std::optional<store::AnalysisRecord> analysis = metrics.find_analysis(key, identity);
   // A new analysis is recorded only when there is something to analyse.
   const std::vector<std::int64_t> pending =
       metrics.pending_snapshots(analysis ? analysis->analysis_id : 0, run);
@@ -210,7 +225,15 @@ int analyze_command(int argc, char** argv) {
     }
     return 0;
   }
-  if (!analysis) analysis = metrics.ensure_analysis(key, std::string(code_version()));
+  if (!analysis) {
+    if (!same_params.empty())  // a warning: printed even with -q
+      fmt::print(stderr,
+                 "netan analyze: warning: analysis {} with these parameters was made by analysis "
+                 "code {}, this netan is {}: making a new analysis beside it\n",
+                 same_params.front().analysis_id, same_params.front().analysis_identity, identity);
+    analysis = metrics.ensure_analysis(key, provenance::code_version(),
+                                       {identity, std::string(provenance::build_identity())});
+  }
   if (!quiet) {
     fmt::print(stderr, "analysis {} ({}): {} snapshots to analyse with {} jobs\n",
                analysis->analysis_id, key, pending.size(), jobs);

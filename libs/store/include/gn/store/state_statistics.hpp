@@ -1,5 +1,5 @@
 // The statistics of every state (schemas/views.sql defines states and quantities; the table
-// state_statistics of schemas/008_statistics.sql holds the numbers): the views' creation and the
+// state_statistics of schemas/009_statistics.sql holds the numbers): the views' creation and the
 // one computation of n, mean and both CIs that every reader of a state uses.
 #pragma once
 
