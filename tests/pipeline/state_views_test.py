@@ -18,7 +18,8 @@ def database(before=None):
         if name.endswith(".sql") and (before is None or name < before):
             with open(os.path.join(SCHEMAS, name)) as f:
                 con.executescript(f.read())
-    con.execute("INSERT INTO analyses VALUES (1, 'a', 't', 'v')")
+    con.execute("INSERT INTO analyses (analysis_id, params, created_at, code_version)"
+                " VALUES (1, 'a', 't', 'v')")
     return con
 
 
