@@ -30,7 +30,8 @@ def database(before=None, path=":memory:"):
     migrations = [n for n in names if re.match(r"\d{3}_", n)]
     con.execute(f"PRAGMA application_id = {APPLICATION_ID}")
     con.execute(f"PRAGMA user_version = {len(migrations)}")
-    con.execute("INSERT INTO analyses VALUES (1, 'a', 't', 'v')")
+    con.execute("INSERT INTO analyses (analysis_id, params, created_at, code_version)"
+                " VALUES (1, 'a', 't', 'v')")
     return con
 
 
