@@ -5,7 +5,8 @@
 #     criterion is met too (tapsim-relax-check); the shifts of phi and <k> show whether the
 #     default detector cuts relaxations short, free of tap-to-tap noise;
 #  2. independent runs: tapsim with each threshold tightened 10x; per variant the mean and 95%
-#     CI of phi and <k> (grain-grain contacts, 2E/N) over the taps after the transient.
+#     CI (allowing for correlated taps) of phi and <k> (grain-grain contacts, 2E/N) over the taps
+#     after the transient, from the database's state_summary.
 #   scripts/equilibrium-study.sh [BUILD_DIR] [OUT_DIR]    (env: GAMMAS, TAPS, DISCARD, NU)
 # NU: tapsim's --nu (empty: its default).
 set -euo pipefail
@@ -38,15 +39,20 @@ for g in $gammas; do
 done
 wait
 
+# The state of every run is its taps after the first DISCARD: recorded once, read by both parts.
+"$build/apps/netan/netan" transient --db "$db" --discard "$discard"
 echo "== 1. paired: default snapshots relaxed further under each stricter criterion"
 for id in $(sqlite3 "$db" "SELECT r.run_id FROM runs r JOIN run_params s ON s.run_id = r.run_id
       AND s.name = 'stable-steps' AND s.value = '2000' JOIN run_params v ON v.run_id = r.run_id
       AND v.name = 'v-tol' AND v.value = '0.001' JOIN run_params c ON c.run_id = r.run_id
       AND c.name = 'check-every' AND c.value = '100' ORDER BY r.run_id"); do
-  "$build/apps/tapsim/tapsim-relax-check" --db "$db" --run "$id" --discard "$discard" 2>/dev/null
+  "$build/apps/tapsim/tapsim-relax-check" --db "$db" --run "$id" 2>/dev/null
 done
 echo
-echo "== 2. independent runs per variant (CI assumes independent taps; see the doc)"
+# <k> is netan's mean degree of the whole bed's contact network (grain-grain contacts, 2E/N); the
+# means and their 95% CIs (allowing for correlated taps, docs/statistics.md) are state_summary's.
+"$build/apps/netan/netan" analyze --db "$db" -q
+echo "== 2. independent runs per variant (95% CIs allowing for correlated taps; ? = unreliable)"
 sqlite3 -header -column "$db" <<SQL
 WITH params AS (
   SELECT run_id,
@@ -54,31 +60,32 @@ WITH params AS (
          max(CASE WHEN name = 'v-tol' THEN value END) AS v_tol,
          max(CASE WHEN name = 'check-every' THEN value END) AS check_every
   FROM run_params GROUP BY run_id),
-per_snap AS (
-  SELECT s.run_id, s.gamma, s.phi, s.relax_time, s.flags,
-         2.0 * (SELECT count(*) FROM contacts c WHERE c.snapshot_id = s.snapshot_id AND c.j >= 0)
-             / s.n_particles AS k
-  FROM snapshots s WHERE s.seq > $discard),
-stats AS (
-  SELECT p.run_id, gamma, count(*) AS n, avg(phi) AS phi, avg(k) AS k,
-         1.96 * sqrt((sum(phi * phi) - count(*) * avg(phi) * avg(phi)) / (count(*) - 1)) / sqrt(count(*)) AS phi_ci,
-         1.96 * sqrt((sum(k * k) - count(*) * avg(k) * avg(k)) / (count(*) - 1)) / sqrt(count(*)) AS k_ci,
-         avg(relax_time) AS relax, max(relax_time) AS relax_max, sum(flags & 1) AS capped
-  FROM per_snap p GROUP BY p.run_id),
+relax AS (
+  SELECT st.run_id, avg(s.relax_time) AS relax, max(s.relax_time) AS relax_max
+  FROM state_snapshots st JOIN snapshots s USING (snapshot_id) GROUP BY st.run_id),
 labelled AS (
-  SELECT st.*, CASE WHEN stable_steps = '20000' THEN 'stable-steps x10'
-                    WHEN v_tol = '0.0001' THEN 'v-tol /10'
-                    WHEN check_every = '10' THEN 'check-every /10'
-                    ELSE 'default' END AS variant
-  FROM stats st JOIN params USING (run_id))
+  SELECT st.state_run AS run_id, st.gamma, st.n, st.n_capped AS capped,
+         st.phi_mean AS phi, st.phi_ci, st.phi_reliable,
+         st.mean_degree_mean AS k, st.mean_degree_ci AS k_ci, st.mean_degree_reliable AS k_reliable,
+         r.relax, r.relax_max,
+         CASE WHEN stable_steps = '20000' THEN 'stable-steps x10'
+              WHEN v_tol = '0.0001' THEN 'v-tol /10'
+              WHEN check_every = '10' THEN 'check-every /10'
+              ELSE 'default' END AS variant
+  FROM state_summary st JOIN params p ON p.run_id = st.state_run
+  JOIN relax r ON r.run_id = st.state_run
+  WHERE st.state_kind = 'tapped')
 SELECT l.gamma, l.variant, l.n,
-       printf('%.4f', l.phi) AS phi, printf('%.4f', l.phi_ci) AS phi_ci95,
+       printf('%.4f', l.phi) AS phi,
+       printf('%.4f', l.phi_ci) || CASE WHEN l.phi_reliable THEN '' ELSE '?' END AS phi_ci95,
        printf('%+.4f', l.phi - d.phi) AS dphi,
-       printf('%.3f', l.k) AS k, printf('%.3f', l.k_ci) AS k_ci95,
+       printf('%.3f', l.k) AS k,
+       printf('%.3f', l.k_ci) || CASE WHEN l.k_reliable THEN '' ELSE '?' END AS k_ci95,
        printf('%+.3f', l.k - d.k) AS dk,
        CASE WHEN abs(l.phi - d.phi) < d.phi_ci AND abs(l.k - d.k) < d.k_ci THEN 'yes' ELSE 'NO' END
          AS within_ci,
-       printf('%.1f', l.relax) AS relax, printf('%.1f', l.relax_max) AS relax_max, l.capped
+       printf('%.1f', l.relax) AS relax, printf('%.1f', l.relax_max) AS relax_max,
+       CAST(l.capped AS INTEGER) AS capped
 FROM labelled l JOIN labelled d ON d.gamma = l.gamma AND d.variant = 'default'
 ORDER BY l.gamma, l.variant <> 'default', l.variant;
 SQL

@@ -66,13 +66,14 @@ struct StateRow {
   std::int64_t state_run = 0, state_seq = 0, discard = 0, n = 0, runs = 0, first_seq = 0,
                last_seq = 0, n_capped = 0;
   std::string sweep, role;  ///< of the state's run (netan label); empty if unlabelled
+  std::string model;        ///< identity of the model that made its runs (runs.model_identity)
   std::vector<Stat> stats;  ///< one per quantity
 };
 
 /// The columns of StateRow in its order, which is also the CSV's.
 constexpr const char* kStateColumns =
     "state_kind, gamma, state_run, state_seq, discard, n, runs, first_seq, last_seq, n_capped, "
-    "sweep, role";
+    "sweep, role, (SELECT model_identity FROM runs r WHERE r.run_id = state_run)";
 
 /// Which states to print: those of a sweep, of a role, or every state.
 struct StateFilter {
@@ -102,7 +103,7 @@ std::vector<StateRow> read_states(store::Database& db, std::int64_t analysis_id,
     for (std::int64_t* v : {&r.state_run, &r.state_seq, &r.discard, &r.n, &r.runs, &r.first_seq,
                             &r.last_seq, &r.n_capped})
       *v = st.column_int(col++);
-    for (std::string* v : {&r.sweep, &r.role}) {
+    for (std::string* v : {&r.sweep, &r.role, &r.model}) {
       if (!st.column_is_null(col)) *v = st.column_text(col);
       ++col;
     }
@@ -124,12 +125,14 @@ struct Cell {
   std::variant<double, std::string> value;  ///< NaN: undefined (empty in CSV, null in JSON)
 };
 
-/// A state's row, in the order of kStateColumns, then sweep and role, then kStatColumns of each
-/// quantity; its names (also of an empty row) are the CSV header.
-std::vector<Cell> state_cells(std::int64_t analysis_id, const std::vector<Quantity>& quantities,
-                              const StateRow& s) {
+/// A state's row: the analysis and its identity, the columns of kStateColumns (the last: the
+/// state's model identity), then kStatColumns of each quantity; its names (also of an empty row)
+/// are the CSV header.
+std::vector<Cell> state_cells(const store::AnalysisRecord& analysis,
+                              const std::vector<Quantity>& quantities, const StateRow& s) {
   const auto number = [](std::int64_t v) { return static_cast<double>(v); };
-  std::vector<Cell> row = {{"analysis_id", number(analysis_id)},
+  std::vector<Cell> row = {{"analysis_id", number(analysis.analysis_id)},
+                           {"analysis_identity", analysis.analysis_identity},
                            {"state_kind", s.kind},
                            {"gamma", s.gamma},
                            {"state_run", number(s.state_run)},
@@ -141,7 +144,8 @@ std::vector<Cell> state_cells(std::int64_t analysis_id, const std::vector<Quanti
                            {"last_seq", number(s.last_seq)},
                            {"n_capped", number(s.n_capped)},
                            {"sweep", s.sweep},
-                           {"role", s.role}};
+                           {"role", s.role},
+                           {"model_identity", s.model}};
   const double undefined = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t q = 0; q < quantities.size(); ++q) {
     const Stat st = q < s.stats.size() ? s.stats[q] : Stat{};
@@ -168,26 +172,26 @@ std::string json_value(const Cell& c) {
 }
 
 /// A header line, then one line per state.
-void print_csv(app::Output& out, std::int64_t analysis_id, const std::vector<Quantity>& quantities,
-               const std::vector<StateRow>& states) {
+void print_csv(app::Output& out, const store::AnalysisRecord& analysis,
+               const std::vector<Quantity>& quantities, const std::vector<StateRow>& states) {
   std::vector<std::string> header;
-  for (const Cell& c : state_cells(analysis_id, quantities, StateRow{})) header.push_back(c.name);
+  for (const Cell& c : state_cells(analysis, quantities, StateRow{})) header.push_back(c.name);
   out.print("{}\n", fmt::join(header, ","));
   for (const StateRow& s : states) {
     std::vector<std::string> line;
-    for (const Cell& c : state_cells(analysis_id, quantities, s)) line.push_back(csv_value(c));
+    for (const Cell& c : state_cells(analysis, quantities, s)) line.push_back(csv_value(c));
     out.print("{}\n", fmt::join(line, ","));
   }
 }
 
 /// An array of one object per state, with the CSV's columns as keys.
-void print_json(app::Output& out, std::int64_t analysis_id, const std::vector<Quantity>& quantities,
-                const std::vector<StateRow>& states) {
+void print_json(app::Output& out, const store::AnalysisRecord& analysis,
+                const std::vector<Quantity>& quantities, const std::vector<StateRow>& states) {
   out.write("[");
   const char* separator = "";
   for (const StateRow& s : states) {
     std::vector<std::string> fields;
-    for (const Cell& c : state_cells(analysis_id, quantities, s))
+    for (const Cell& c : state_cells(analysis, quantities, s))
       fields.push_back(fmt::format("{}: {}", app::json_string(c.name), json_value(c)));
     out.print("{}\n  {{{}}}", separator, fmt::join(fields, ", "));
     separator = ",";
@@ -213,14 +217,16 @@ std::string shown(const std::optional<double>& v) {
 void print_table(app::Output& out, const store::AnalysisRecord& analysis,
                  const std::vector<Quantity>& quantities, const std::vector<StateRow>& states) {
   out.print(
-      "analysis {}: {}\nmean ± 95% CI allowing for the correlation of successive taps "
+      "analysis {} (identity {}): {}\nmean ± 95% CI allowing for the correlation of successive "
+      "taps "
       "(1.96 sqrt(2 tau) s/sqrt(n)), the paper's CI (1.96 s/sqrt(n), taps independent), the\n"
       "integrated autocorrelation time tau and n_eff = n/(2 tau); '?': unreliable (n_eff < 40)\n",
-      analysis.analysis_id, analysis.params);
+      analysis.analysis_id, analysis.analysis_identity, analysis.params);
   for (const StateRow& s : states) {
     const std::string label =
         s.sweep.empty() ? std::string() : fmt::format("  [sweep {}, {}]", s.sweep, s.role);
-    out.print("\n{}  n = {} (seq {}..{}){}\n", state_name(s), s.n, s.first_seq, s.last_seq, label);
+    out.print("\n{}  n = {} (seq {}..{}), model {}{}\n", state_name(s), s.n, s.first_seq,
+              s.last_seq, s.model, label);
     for (std::size_t q = 0; q < quantities.size(); ++q) {
       const Stat& st = s.stats[q];
       out.print("  {:<12} {:>12.6g} ± {:<10}{}  paper {:<10} tau {:<8} n_eff {}\n",
@@ -274,9 +280,9 @@ int summary_command(int argc, char** argv) {
   const auto states = read_states(db, analysis->analysis_id, quantities, filter);
   app::Output out("-");
   if (o.csv)
-    print_csv(out, analysis->analysis_id, quantities, states);
+    print_csv(out, *analysis, quantities, states);
   else if (o.json)
-    print_json(out, analysis->analysis_id, quantities, states);
+    print_json(out, *analysis, quantities, states);
   else
     print_table(out, *analysis, quantities, states);
   out.close();

@@ -2,6 +2,8 @@
 // tapsim run (already in equilibrium by the run's own criterion), keeps relaxing it until a
 // stricter criterion is also met, and reports how much phi and <k> move. A paired comparison:
 // the same packings, so the tap-to-tap noise cancels and only the detector's effect remains.
+// The snapshots checked are those of the run's state: after its transient as the database
+// records it (netan transient; else the paper's 500 taps).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -42,16 +44,16 @@ struct Stats {
 
 int relax_check_main(int argc, char** argv) {
   std::string db_path = "results.db";
-  std::int64_t run_id = 0, discard = 0;
+  std::int64_t run_id = 0;
   po::options_description opts("tapsim-relax-check options");
   opts.add_options()("help,h", "show this help")("db", po::value(&db_path)->default_value(db_path),
                                                  "results database")(
-      "run", po::value(&run_id)->required(), "tapsim run to check")(
-      "discard", po::value(&discard)->default_value(0), "skip snapshots with seq <= K");
+      "run", po::value(&run_id)->required(),
+      "tapsim run to check (its snapshots after the transient that netan transient recorded)");
   po::variables_map vm;
   po::store(po::parse_command_line(argc, argv, opts), vm);
   if (vm.count("help")) {
-    std::cout << "Usage: tapsim-relax-check --db FILE --run ID [--discard K]\n" << opts << '\n';
+    std::cout << "Usage: tapsim-relax-check --db FILE --run ID\n" << opts << '\n';
     return 0;
   }
   po::notify(vm);
@@ -64,6 +66,7 @@ int relax_check_main(int argc, char** argv) {
   gn::tapsim::Config config;
   gn::tapsim::from_params(config, runs.params(run_id));
   const dem::EquilibriumParams base = config.equilibrium;
+  const std::int64_t discard = runs.transient(run_id);
 
   std::vector<Variant> variants;
   auto add = [&](std::string name, auto edit) {
@@ -87,7 +90,7 @@ int relax_check_main(int argc, char** argv) {
   std::vector<int> changed(variants.size(), 0), capped(variants.size(), 0);
   std::vector<double> extra_time(variants.size(), 0.0);
   for (const auto& meta : snaps.list(run_id)) {
-    if (meta.seq <= discard) continue;
+    if (meta.seq == 0 || meta.seq <= discard) continue;  // seq 0: the start packing
     const auto s = snaps.read(meta.snapshot_id);
     phis.push_back(s.meta.phi);
     const auto particles = gn::app::particles_from_rows(s.particles, dem::kUnitDensity);
@@ -110,7 +113,10 @@ int relax_check_main(int argc, char** argv) {
     fmt::print(stderr, "snapshot {} done\n", meta.seq);
   }
   if (phis.size() < 2)
-    gn::usage_error("run {} has fewer than two snapshots after --discard", run_id);
+    gn::usage_error(
+        "run {} has fewer than two snapshots after its transient of {} taps (netan "
+        "transient records another)",
+        run_id, discard);
   const gn::stats::MeanEstimate phi = gn::stats::estimate_mean(phis);
   fmt::print(
       "run {} (Gamma {}), {} snapshots; phi = {:.4f} +- {:.4f} (95% CI of the mean allowing for "

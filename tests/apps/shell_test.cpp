@@ -132,13 +132,13 @@ TEST_F(Shell, SummaryCsvImportsIntoSqliteAndJsonAgreesWithIt) {
          "$netan transient --db s.db --discard 1\n"
          "$netan summary --db s.db --csv |"
          "  sqlite3 -csv :memory: '.import /dev/stdin s' 'SELECT count(*), sum(n) FROM s'\n"
-         "$netan summary --db s.db --csv | sed -n 2p | cut -d, -f4,7,14\n"
+         "$netan summary --db s.db --csv | sed -n 2p | cut -d, -f5,8,16\n"
          "$netan summary --db s.db --json | python3 -c '"
          "import json, sys; d = json.load(sys.stdin)\n"
          "print(\"%d,%d,%r\" % (d[0][\"state_run\"], d[0][\"n\"], d[0][\"phi_mean\"]))'\n"
          // n = 1: the CI is undefined, empty in CSV and null in JSON.
          "$netan transient --db s.db --discard 2\n"
-         "$netan summary --db s.db --csv | sed -n 2p | cut -d, -f15\n"
+         "$netan summary --db s.db --csv | sed -n 2p | cut -d, -f17\n"
          "$netan summary --db s.db --json | python3 -c '"
          "import json, sys; print(json.load(sys.stdin)[0][\"phi_ci\"])'\n");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -177,8 +177,9 @@ TEST_F(Shell, HeadEndsThePipelineWithoutAnErrorLine) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   const auto header = r.out.substr(0, r.out.find('\n'));
-  EXPECT_EQ(header.rfind("analysis_id,state_kind,gamma,state_run,state_seq,discard,n,runs,"
-                         "first_seq,last_seq,n_capped,sweep,role,phi_mean,"
+  EXPECT_EQ(header.rfind("analysis_id,analysis_identity,state_kind,gamma,state_run,state_seq,"
+                         "discard,n,runs,first_seq,last_seq,n_capped,sweep,role,model_identity,"
+                         "phi_mean,"
                          "phi_ci,",
                          0),
             0u)

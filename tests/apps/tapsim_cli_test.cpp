@@ -504,9 +504,17 @@ TEST(TapsimRelaxCheck, RelaxesEachStoredSnapshotWithTheRunsParametersAndReportsT
         "UPDATE snapshots SET phi = CASE seq WHEN 1 THEN 0.25 ELSE 0.5 END"
         " WHERE seq IN (1, 2)");
   }
-  // --discard 0 leaves out the deposit (seq 0), kept as stored.
-  const auto r =
-      run_process({GN_RELAX_CHECK, "--db", db, "--run", "1", "--discard", "0"}, dir.file("check"));
+  // Without a recorded transient the state starts after the paper's 500 taps: nothing to check.
+  const auto none = run_process({GN_RELAX_CHECK, "--db", db, "--run", "1"}, dir.file("none"));
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find("fewer than two snapshots after its transient of 500 taps"),
+            std::string::npos)
+      << none.err;
+  // A transient of 0 taps (what netan transient --discard 0 records) still leaves out the
+  // start packing (seq 0): the state is seq 1 and 2.
+  store::Database(db, store::OpenMode::ReadWrite)
+      .exec("INSERT INTO sweep_runs (run_id, discard) VALUES (1, 0)");
+  const auto r = run_process({GN_RELAX_CHECK, "--db", db, "--run", "1"}, dir.file("check"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Stored phi 0.25 and 0.5: mean 0.375, the paper's 95% CI 1.96 s / sqrt(2) with
   // s = 0.25 / sqrt(2); two values are anti-correlated (rho(1) = -1/2), so tau is its floor 1/2

@@ -170,6 +170,13 @@ void RunStore::set_transient(std::int64_t run_id, std::int64_t discard) {
   st.run();
 }
 
+std::int64_t RunStore::transient(std::int64_t run_id) {
+  Statement st(db_, "SELECT discard FROM state_runs WHERE run_id = ?");
+  st.bind(1, run_id);
+  if (!st.step()) usage_error("'{}' has no run {}", db_.path(), run_id);
+  return st.column_int(0);
+}
+
 bool is_role(std::string_view role) {
   return std::find(std::begin(kRoles), std::end(kRoles), role) != std::end(kRoles);
 }

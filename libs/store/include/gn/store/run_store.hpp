@@ -88,6 +88,10 @@ class RunStore {
   /// Records the transient of a tapsim run: its snapshots with seq <= discard are not part of its
   /// state (sweep_runs.discard, schemas/007_roles.sql); replaces an earlier value.
   void set_transient(std::int64_t run_id, std::int64_t discard);
+  /// The transient of a run: its snapshots with seq <= the value are not part of its state. The
+  /// recorded one, else the rule of the state_runs view (schemas/views.sql: a tapsim run's first
+  /// 500 taps, none of an imported run). Throws UsageError for a run that does not exist.
+  [[nodiscard]] std::int64_t transient(std::int64_t run_id);
   /// Records the sweep of a run and its role in it ('anneal' with its stage >= 1, 'measurement'
   /// or 'reference' without one; sweep_runs, schemas/007_roles.sql), replacing an earlier sweep,
   /// role and stage and keeping its transient. Throws UsageError for a role outside kRoles,
