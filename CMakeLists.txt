@@ -21,6 +21,7 @@ find_package(SQLite3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
+include(GNUInstallDirs)
 include(cmake/GnTargets.cmake)
 
 add_subdirectory(libs/core)

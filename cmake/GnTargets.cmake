@@ -46,9 +46,13 @@ function(gn_add_library name)
   target_link_libraries(gn_${name} INTERFACE gn_sanitizers)
 endfunction()
 
-# gn_add_executable(NAME SOURCES ... DEPS ...)
+# gn_add_executable(NAME [INSTALL] SOURCES ... DEPS ...): INSTALL puts it in the bin directory
+# of cmake --install (the tools a user runs; not the probes and benchmarks).
 function(gn_add_executable name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "INSTALL" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} gn_determinism gn_warnings gn_sanitizers)
+  if(ARG_INSTALL)
+    install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
 endfunction()

@@ -55,6 +55,18 @@ python3 "$here/../tests/pipeline/tiny_states_check.py" "$out" "$(preset_value DI
 # rows; the sweep is the tiny preset's.
 python3 "$here/../tests/pipeline/doc_queries_check.py" "$out/results.db" tiny \
   "$here/../README.md" "$here/../docs/queries.md" || fail "a documented query fails or is empty"
+# The Python example loads the states and a packing with pandas (Debian's python3-pandas, which
+# may not be the python3 first on PATH) and recomputes a stored mean degree from the contacts.
+py=$(for p in python3 /usr/bin/python3; do "$p" -c 'import pandas' 2>/dev/null && echo "$p" && break; done)
+[ -n "$py" ] || fail "no python3 with pandas (scripts/setup-deps.sh installs python3-pandas)"
+example=$("$py" "$here/../docs/examples/load_results.py" "$out/results.db" tiny) ||
+  fail "docs/examples/load_results.py failed"
+[ "$(sed -n 1p <<< "$example")" = "$(wc -w <<< "$gammas") states of sweep tiny" ] ||
+  fail "load_results.py: '$(sed -n 1p <<< "$example")'"
+k_from_contacts=$(sed -n 's/^mean degree 2E\/N from the contacts: *//p' <<< "$example")
+k_stored=$(sed -n 's/^mean degree stored by netan: *//p' <<< "$example")
+[ -n "$k_stored" ] && [ "$k_from_contacts" = "$k_stored" ] ||
+  fail "load_results.py: mean degree from the contacts '$k_from_contacts', stored '$k_stored'"
 # The runs know their roles: the anneal stages, one measurement run per Gamma, the references.
 roles=$(sqlite3 "$out/results.db" "SELECT group_concat(role || coalesce(stage, ''), ' ') FROM
           (SELECT role, stage FROM sweep_runs WHERE sweep = 'tiny' ORDER BY role, stage)")

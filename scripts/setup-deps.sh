@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libboost-program-options-dev libfmt-dev libsqlite3-dev sqlite3
   libgtest-dev libgmock-dev libbenchmark-dev
-  gnuplot-nox fonts-dejavu-core librsvg2-bin python3 clang-format-14
+  gnuplot-nox fonts-dejavu-core librsvg2-bin python3 python3-pandas clang-format-14
 )
 [ $# -gt 0 ] && packages=("$@")
 

@@ -36,3 +36,8 @@ endforeach()
 # Every C++ file as clang-format-14 writes it with the repository's .clang-format.
 add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
 set_tests_properties(format PROPERTIES SKIP_RETURN_CODE 77)
+
+# The tools as cmake --install puts them on a user's PATH (tests/install-check.sh).
+add_test(NAME install
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/install-check.sh ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/install-check)

@@ -1,3 +1,3 @@
-gn_add_executable(compress
+gn_add_executable(compress INSTALL
   SOURCES main.cpp compress_config.cpp compress_run.cpp
   DEPS gn::app gn::dem gn::store gn::core)

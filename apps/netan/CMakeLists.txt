@@ -1,5 +1,5 @@
 # netan: network analysis of packings. main.cpp dispatches to one file per subcommand.
-gn_add_executable(netan
+gn_add_executable(netan INSTALL
   SOURCES
     main.cpp
     analyze_command.cpp
