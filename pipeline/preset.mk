@@ -47,7 +47,7 @@ DATA := $(OUT)/data
 FIG  := $(OUT)/figures
 PY   := python3
 
-.PHONY: report runs analyze data figures
+.PHONY: report runs analyze data figures results-page
 .DELETE_ON_ERROR:
 
 # ---- the code ----------------------------------------------------------------------------------
@@ -189,6 +189,16 @@ $(OUT)/report.html: $(CURDIR)/report.py $(CURDIR)/sql/states.sql $(FIGURE_FILES)
 	  --states-sql $(CURDIR)/sql/states.sql --figures $(FIG) -o $@
 report: $(OUT)/report.html
 	@echo "report: $(OUT)/report.html"
+
+# ---- results page -------------------------------------------------------------------------------
+# The scorecard, branch test, states, figures and data as a Markdown page (results_page.py); the
+# paper preset's is committed: make -C pipeline PRESET=paper results-page PAGE=$PWD/docs/results
+PAGE ?= $(OUT)/results-page
+$(PAGE)/README.md: $(CURDIR)/results_page.py $(CURDIR)/report.py $(CURDIR)/sql/states.sql \
+    $(FIGURE_FILES) $(DATA_FILES) $(STATES_READY) $(KEY)
+	$(PY) $(CURDIR)/results_page.py --preset $(PRESET) --db $(DB) --sweep '$(SWEEP)' \
+	  --states-sql $(CURDIR)/sql/states.sql --data $(DATA) --figures $(FIG) -o $(PAGE)
+results-page: $(PAGE)/README.md
 
 # make -s PRESET=quick print-GAMMAS: a parameter as the rules see it (tests, scripts).
 print-%:

@@ -71,9 +71,10 @@ class Estimate:
     reliable: bool = True
     constant: bool = False
 
-    def bound(self):
-        """The half-width that comparisons use: the CI, 0 for a constant, None if unknown."""
-        return 0.0 if self.constant else self.ci
+    def bound(self, paper=False):
+        """The half-width that comparisons use: the CI (with paper: the paper's), 0 for a
+        constant, None if unknown."""
+        return 0.0 if self.constant else self.ci_paper if paper else self.ci
 
 
 @dataclasses.dataclass
@@ -188,12 +189,13 @@ def load(db, sweep_name, states_sql):
 class Cell:
     """One descriptor of a comparison: a against b, (b - a)/|a|, and whether the CIs separate:
     'sep' (they do, both reliable), 'unsure' (they do, but a CI is unreliable), 'ovl' (they
-    overlap) or 'none' (a CI is undefined)."""
+    overlap) or 'none' (a CI is undefined); verdict_paper: the same by the paper's CIs."""
     name: str
     a: Estimate
     b: Estimate
     rel: float
     verdict: str
+    verdict_paper: str = "none"
 
     @property
     def separate(self):
@@ -258,14 +260,16 @@ def mix(weighted, stem):
                     constant=all(e.constant for e, _ in parts))
 
 
-def verdict(a, b):
+def verdict(a, b, paper=False):
     """Whether two estimates' CIs separate ('sep', 'unsure' with an unreliable CI), overlap
-    ('ovl'), or cannot be compared ('none': a CI is undefined)."""
-    if a.bound() is None or b.bound() is None:
+    ('ovl'), or cannot be compared ('none': a CI is undefined). The CIs that allow for correlated
+    taps decide; with paper, the paper's (taps taken as independent, whose reliability is not
+    asked: 'sep' or 'ovl'), to show what the paper's convention would have concluded."""
+    if a.bound(paper) is None or b.bound(paper) is None:
         return "none"
-    if abs(b.mean - a.mean) <= a.bound() + b.bound():
+    if abs(b.mean - a.mean) <= a.bound(paper) + b.bound(paper):
         return "ovl"
-    return "sep" if a.reliable and b.reliable else "unsure"
+    return "sep" if paper or (a.reliable and b.reliable) else "unsure"
 
 
 def compare(state, weighted, labels):
@@ -274,7 +278,8 @@ def compare(state, weighted, labels):
     for stem in state.values:
         a, b = state.values[stem], mix(weighted, stem)
         rel = (b.mean - a.mean) / abs(a.mean) if a.mean else float("nan")
-        cells.append(Cell(labels.get(stem, stem), a, b, rel, verdict(a, b)))
+        cells.append(Cell(labels.get(stem, stem), a, b, rel, verdict(a, b),
+                          verdict(a, b, paper=True)))
     return cells
 
 

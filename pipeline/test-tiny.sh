@@ -4,7 +4,8 @@
 # that every figure and the report exist and are not empty, that the summary has one row per
 # state and every consumer the same numbers per state (tests/pipeline/tiny_states_check.py),
 # that every run is labelled with its role and every documented query returns rows
-# (tests/pipeline/doc_queries_check.py), and that running make again does nothing; then
+# (tests/pipeline/doc_queries_check.py), that the results page links only files it wrote, that
+# the Python example reads the database, and that running make again does nothing; then
 # interrupts a second sweep while it measures and checks that re-running make resumes it without
 # redoing anything.
 # Usage: test-tiny.sh BUILD_DIR RESULTS_DIR
@@ -55,6 +56,17 @@ python3 "$here/../tests/pipeline/tiny_states_check.py" "$out" "$(preset_value DI
 # rows; the sweep is the tiny preset's.
 python3 "$here/../tests/pipeline/doc_queries_check.py" "$out/results.db" tiny \
   "$here/../README.md" "$here/../docs/queries.md" || fail "a documented query fails or is empty"
+# The results page: one make target writes the scorecard, the branch test, the states, the
+# figures and the data files behind them (the committed page is the paper preset's).
+"${mk[@]}" results-page > "$results.page.log" 2>&1 || { cat "$results.page.log"; fail "make results-page failed"; }
+page=$out/results-page
+grep -q '^## Scorecard' "$page/README.md" || fail "the results page has no scorecard"
+findings=$(grep -c -E '^\| Fig' "$page/README.md")
+[ "$findings" -ge 6 ] || fail "the results page's scorecard has $findings findings"
+for f in $(sed -n 's/^!\[[^]]*\](\(figures\/[^)]*\))$/\1/p' "$page/README.md") \
+         $(grep -o '(data/[^)]*\.csv)' "$page/README.md" | tr -d '()'); do
+  [ -s "$page/$f" ] || fail "the results page links $f, which is missing or empty"
+done
 # The Python example loads the states and a packing with pandas (Debian's python3-pandas, which
 # may not be the python3 first on PATH) and recomputes a stored mean degree from the contacts.
 py=$(for p in python3 /usr/bin/python3; do "$p" -c 'import pandas' 2>/dev/null && echo "$p" && break; done)
