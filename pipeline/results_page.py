@@ -33,8 +33,8 @@ POLYGONS = ("triangles", "squares", "pentagons", "hexagons", "heptagons", "8+ po
 @dataclasses.dataclass
 class Finding:
     """One row of the scorecard: where the paper says it, what it says, what we find (with its
-    CI), the verdict ('agree', 'differ' or 'not comparable') and where the difference is
-    studied."""
+    CI), the verdict ('agree', 'differ' or 'not comparable'; with '?' when it rests on CIs from
+    fewer than 40 effective taps) and where the difference is studied."""
     where: str
     paper: str
     ours: str
@@ -88,6 +88,16 @@ def increasing(points):
 
 # ---- the scorecard ------------------------------------------------------------------------------
 
+def apart(v):
+    """Whether a report.verdict says the CIs separate, reliably or not."""
+    return v in ("sep", "unsure")
+
+
+def qualified(verdict, *verdicts):
+    """The verdict, with '?' if any separation it rests on has an unreliable CI."""
+    return verdict + ("?" if "unsure" in verdicts and verdict != "not comparable" else "")
+
+
 def phi_findings(sweep, analysis):
     """Fig. 1: the minimum of phi, and where the high-Gamma branch ends."""
     if analysis.minimum is None:
@@ -106,7 +116,7 @@ def phi_findings(sweep, analysis):
         f"minimum at Γ = {minimum.gamma:g}, φ = {report.fmt(phi(minimum), 5)}; Γ = "
         f"{tapped[0].gamma:g}: {report.fmt(phi(tapped[0]), 5)}, Γ = {tapped[-1].gamma:g}: "
         f"{report.fmt(phi(tapped[-1]), 5)}",
-        "agree" if all(v == "sep" for v in ends) else "not comparable")]
+        qualified("agree", *ends) if all(apart(v) for v in ends) else "not comparable")]
     top_low = max(low, key=lambda s: phi(s).mean)
     top_high = max(high, key=lambda s: phi(s).mean)
     below = phi(top_high).mean < phi(top_low).mean
@@ -132,16 +142,17 @@ def trend_findings(sweep, analysis):
         f"lowest at Γ = {tapped[m].gamma:g}",
         "agree" if abs(lowest_k - m) <= 1 else "differ")
     hexagons = [s.values["n6"] for s in tapped]
+    steps = [report.verdict(a, b) for a, b in zip(hexagons, hexagons[1:])]
     turns = [i for i in range(1, len(tapped) - 1)
-             if report.verdict(hexagons[i], hexagons[i - 1]) == "sep"
-             and report.verdict(hexagons[i], hexagons[i + 1]) == "sep"
+             if apart(steps[i - 1]) and apart(steps[i])
              and (hexagons[i].mean - hexagons[i - 1].mean) * (hexagons[i + 1].mean -
                                                                hexagons[i].mean) < 0]
+    used = [v for i in turns for v in (steps[i - 1], steps[i])]
     monotonic = Finding(
         "Fig. 4", "hexagons are monotonic in Γ, unlike every other descriptor",
         "hexagons per packing " + ", ".join(f"{s.gamma:g}: {report.fmt(h, 3)}"
                                             for s, h in zip(tapped, hexagons)),
-        "differ" if turns else "agree",
+        qualified("differ", *used) if turns else "agree",
         "the bed of equal disks orders at weak and strong taps: docs/studies/paper-run.md, "
         "\"How crystalline the beds are\"" if turns else "")
     return [reversal, monotonic]
@@ -149,31 +160,40 @@ def trend_findings(sweep, analysis):
 
 def branch_findings(analysis):
     """Figs. 3 and 4 against phi: the branch test at equal phi."""
-    rows = analysis.key_test
-    if not rows:
-        return []
     cell = lambda row, name: next(c for c in row.cells if c.name == name)  # noqa: E731
-    # The low-Gamma state whose triangles differ most from its partner, with separated CIs.
-    best = max(rows, key=lambda r: (cell(r, "triangles").separate, abs(cell(r, "triangles").rel)))
+    # Only the pairs at equal phi: a low-Gamma state above the whole high branch is compared
+    # with its closest state, whose phi differs.
+    rows = [r for r in analysis.key_test if cell(r, "φ").verdict == "ovl"]
+    paper = ("at equal φ the branch of higher Γ has more triangles and fewer hexagons than the "
+             "branch of lower Γ, by up to 50%")
+    contrast_paper = ("the polygons tell equal-φ states apart far better than ⟨l⟩, D and ⟨k⟩, "
+                      "whose differences are small")
+    if not rows:
+        none = "no low-Γ state has a high-branch partner at equal φ"
+        return [Finding("Fig. 4", paper, none, "not comparable"),
+                Finding("Figs. 3, 4", contrast_paper, none, "not comparable")]
+    # The low-Gamma state whose triangles differ most from its partner, CIs apart first.
+    best = max(rows, key=lambda r: (apart(cell(r, "triangles").verdict),
+                                    abs(cell(r, "triangles").rel)))
     t, h = cell(best, "triangles"), cell(best, "hexagons")
-    sign = t.rel > 0 and h.rel < 0
+    both = apart(t.verdict) and apart(h.verdict)
     polygons = Finding(
-        "Fig. 4", "at equal φ the branch of higher Γ has more triangles and fewer hexagons than "
-        "the branch of lower Γ, by up to 50%",
+        "Fig. 4", paper,
         f"{best.label} against the high branch ({best.how}): triangles {t.rel:+.0%} "
         f"({report.fmt(t.a, 3)} vs {report.fmt(t.b, 3)}), hexagons {h.rel:+.0%} "
         f"({report.fmt(h.a, 3)} vs {report.fmt(h.b, 3)})",
-        "agree" if sign and t.separate and h.separate else
-        "differ" if t.separate and h.separate else "not comparable")
-    small = [c for r in rows for c in r.cells if c.name in ("⟨k⟩", "⟨l⟩", "D") and c.separate]
-    large = [c for r in rows for c in r.cells if c.name in POLYGONS and c.separate]
-    biggest = lambda cells: max((abs(c.rel) for c in cells), default=0.0)  # noqa: E731
+        qualified("agree" if t.rel > 0 > h.rel else "differ", t.verdict, h.verdict) if both
+        else "not comparable")
+    cells = [c for r in rows for c in r.cells if apart(c.verdict)]
+    small = [c for c in cells if c.name in ("⟨k⟩", "⟨l⟩", "D")]
+    large = [c for c in cells if c.name in POLYGONS]
+    biggest = lambda cs: max((abs(c.rel) for c in cs), default=0.0)  # noqa: E731
     contrast = Finding(
-        "Figs. 3, 4", "the polygons tell equal-φ states apart far better than ⟨l⟩, D and ⟨k⟩, "
-        "whose differences are small",
-        f"largest separated difference: polygons {biggest(large):.0%}, ⟨l⟩, D, ⟨k⟩ "
+        "Figs. 3, 4", contrast_paper,
+        f"largest difference whose CIs are apart: polygons {biggest(large):.0%}, ⟨l⟩, D, ⟨k⟩ "
         f"{biggest(small):.0%}",
-        "agree" if biggest(large) > 2 * biggest(small) else "differ")
+        qualified("agree" if biggest(large) > 2 * biggest(small) else "differ",
+                  *(c.verdict for c in cells)) if large else "not comparable")
     return [polygons, contrast]
 
 
@@ -236,11 +256,18 @@ def force_findings(data):
     tapped_p = [(key, [p for p in pts if 3 <= p[0] <= 6]) for key, pts in polygon_forces.items()
                 if key[0] == "tapped"]
     if tapped_p:
+        # The paper's "general trend": the force averaged over the tapped states, by sides.
+        sides = sorted({p[0] for _, pts in tapped_p for p in pts})
+        trend = [(x, sum(p[1] for _, pts in tapped_p for p in pts if p[0] == x) /
+                  sum(1 for _, pts in tapped_p for p in pts if p[0] == x), None) for x in sides]
         rising = [key for key, pts in tapped_p if increasing(pts)]
         found.append(Finding(
             "Fig. 7", "the mean normal force on a polygon's contacts increases with its number of "
-            "sides", f"rising from triangles to hexagons in {len(rising)} of {len(tapped_p)} "
-            "tapped states (means)", "agree" if len(rising) == len(tapped_p) else "differ"))
+            "sides (the general trend)",
+            "averaged over the tapped states: " +
+            ", ".join(f"{x:g} sides {m:.3f}" for x, m, _ in trend) +
+            f" ⟨F_n⟩; rising from triangles to hexagons in {len(rising)} of {len(tapped_p)} "
+            "states (means)", "agree" if increasing(trend) else "differ"))
     return found
 
 
@@ -308,11 +335,13 @@ def page(preset, sweep, analysis, findings, figures, command):
         "",
         "## Scorecard: the paper's findings and ours",
         "",
+        "A verdict with `?` rests on CIs from fewer than 40 effective taps.",
+        "",
         "| where | the paper | ours | verdict | why it differs |",
         "|---|---|---|---|---|",
     ]
     parts += [f"| {f.where} | {f.paper} | {f.ours} | **{f.verdict}** | "
-              f"{f.why if f.verdict != 'agree' else ''} |" for f in findings]
+              f"{'' if f.verdict.startswith('agree') else f.why} |" for f in findings]
     parts += [
         "",
         "## The branch test at equal φ",

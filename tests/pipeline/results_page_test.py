@@ -90,6 +90,22 @@ class Verdicts(unittest.TestCase):
         self.assertEqual(polygons.verdict, "differ")
 
 
+    def test_unreliable_cis_qualify_and_a_partner_at_other_phi_is_not_comparable(self):
+        unreliable = lambda mean, ci: report.Estimate(mean, ci, ci_paper=ci, reliable=False)  # noqa
+        low = state(2, (0.83, 0.001), mean_degree=(3.0, 0.01), n3=(100, 2), n6=(50, 2))
+        mid = state(4, (0.80, 0.001), mean_degree=(2.9, 0.01), n3=(90, 2), n6=(55, 2))
+        h1 = state(10, (0.82, 0.001), mean_degree=(3.0, 0.01), n3=(120, 2), n6=(42, 2))
+        h2 = state(20, (0.84, 0.001), mean_degree=(3.02, 0.01), n3=(140, 2), n6=(38, 2))
+        low.values["n3"] = unreliable(100, 2)
+        s = self.sweep([low, mid, h1, h2])
+        self.assertEqual(page.branch_findings(report.analyse(s))[0].verdict, "agree?")
+        # The low state now lies above the whole high branch (0.86 > 0.84 + CIs): its partner
+        # is the closest state, not one at equal phi.
+        low.values["phi"] = report.Estimate(0.86, 0.001, ci_paper=0.001)
+        polygons, contrast = page.branch_findings(report.analyse(s))
+        self.assertEqual((polygons.verdict, contrast.verdict), ("not comparable",) * 2)
+
+
 class ForceFindings(unittest.TestCase):
     def write(self, folder, name, header, rows):
         with open(os.path.join(folder, name + ".csv"), "w", newline="") as f:
