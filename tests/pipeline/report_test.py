@@ -98,6 +98,21 @@ class KeyTest(unittest.TestCase):
         self.assertIn("triangles +37.5%?", report.comparison_line(
             report.key_test(sweep, 2, LABELS)[1]))
 
+    def test_the_papers_ci_is_asked_separately(self):
+        # Triangles 8 ± 1 (paper's CI 0.5) against the branch's 11 ± 1.5 (paper's 0.5) separate
+        # by both CIs; with a correlation-aware CI of 3 they overlap, the paper's still separate.
+        sweep = list(SWEEP)
+        sweep[3] = state(6, (0.81, 0.002), n3=(10, 1, 0.5), n4=(10.5, 0.5))
+        sweep[4] = state(10, (0.85, 0.002), n3=(14, 3, 0.5), n4=(12.5, 0.5))
+        sweep[1] = state(2, (0.82, 0.002), n3=(8, 3, 0.5), n4=(10, 1))
+        cells = {c.name: c for c in report.key_test(sweep, 2, LABELS)[1].cells}
+        self.assertEqual((cells["triangles"].verdict, cells["triangles"].verdict_paper),
+                         ("ovl", "sep"))
+        sweep[1] = state(2, (0.82, 0.002), n3=(8, 1, 0.5), n4=(10, 1))
+        cells = {c.name: c for c in report.key_test(sweep, 2, LABELS)[1].cells}
+        self.assertEqual((cells["triangles"].verdict, cells["triangles"].verdict_paper),
+                         ("sep", "sep"))
+
     def test_one_snapshot_has_no_ci_and_is_never_marked(self):
         # One kept tap: no CI (None, shown as '—'); its difference is not marked, however large.
         sweep = list(SWEEP)
