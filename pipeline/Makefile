@@ -4,7 +4,7 @@
 #   make -C pipeline test     # set up, build, run every test
 # Sweep parameters: presets.mk (override on the command line: make -C pipeline quick GAMMAS="2 4").
 # The rules of one preset are in preset.mk; `make -C pipeline PRESET=quick report` runs them with
-# tools already built (what the CMake targets and the CTest check do).
+# tools already built (what the CTest check does; CMake never runs a preset).
 SHELL       := /bin/bash
 .SHELLFLAGS := -o pipefail -ec
 ROOT       := $(abspath $(CURDIR)/..)
