@@ -241,9 +241,12 @@ def schema_columns(root, files):
     """{table or view: columns} of a database built from schemas/ as gn::store builds it: the
     migrations in order, views.sql, then the wide views of state_statistics.cpp."""
     db = sqlite3.connect(":memory:")
-    for rel in sorted(p for p in files if re.match(r"schemas/\d+_\w+\.sql$", p)):
-        db.executescript(read(root, rel))
-    db.executescript(read(root, "schemas/views.sql"))
+    for rel in sorted(p for p in files if re.match(r"schemas/\d+_\w+\.sql$", p)) + [
+            "schemas/views.sql"]:
+        try:
+            db.executescript(read(root, rel))
+        except sqlite3.Error as e:
+            raise SourceError(f"{rel}: {e}") from None
     code = read(root, STATE_VIEWS)
     body = code[code.find("void create_state_views("):code.find("void refresh_state_statistics(")]
     wide = re.search(r"kWideColumns\[\] = \{(.*?)\};", code, re.S)
@@ -257,11 +260,14 @@ def schema_columns(root, files):
     pairs = re.findall(r'\{"(\w+)",\s*"(\w+)"\}', wide.group(1))
     columns = "".join(template[0].format(name, column, suffix)
                       for (name,) in db.execute(query[0]) for column, suffix in pairs)
-    for sql in views:
-        db.execute(sql.format(columns) if "{}" in sql else sql)
-    tables = [name for (name,) in db.execute(
-        "SELECT name FROM sqlite_schema WHERE type IN ('table', 'view')")]
-    return {t: {row[1] for row in db.execute(f"PRAGMA table_info({t})")} for t in tables}
+    try:
+        for sql in views:
+            db.execute(sql.format(columns) if "{}" in sql else sql)
+        tables = [name for (name,) in db.execute(
+            "SELECT name FROM sqlite_schema WHERE type IN ('table', 'view')")]
+        return {t: {row[1] for row in db.execute(f"PRAGMA table_info({t})")} for t in tables}
+    except sqlite3.Error as e:  # a view names what the schema no longer has
+        raise SourceError(f"schemas/ and {STATE_VIEWS}: {e}") from None
 
 
 FENCE = re.compile(r"\s*(```+|~~~+)\s*([\w+-]*)")
