@@ -9,7 +9,7 @@ never from a build, so the check runs on a fresh clone in a second. It checks:
             (libs/dem/src/deposit.cpp, schemas/*.sql, docs/studies/lammps-taps/) and the target
             of a Markdown link (relative to its page), with its #anchor, against the files git
             tracks or would track (not the ignored ones). `*`, `<name>` and `{a,b}` are patterns;
-            a path is cut at `…`. Paths under OUTPUT_DIRS (build/, results/) are outputs.
+            a path is cut at `…`. Paths under OUTPUTS (build/, results/, ...) are outputs.
   sections  `page.md`, "Heading" and `page.md` §8: a heading of that page.
   make      the targets of `make [FLAGS] -C pipeline [NAME=VALUE...] TARGET...`: the rules of
             pipeline/Makefile and of the .mk files it includes, and the --eval rules of the line.
@@ -49,8 +49,10 @@ import sys
 from dataclasses import dataclass, field
 
 DOCUMENTS = ("README.md", "docs/*.md", "bench/README.md")  # fnmatch: * spans /
-# First components of paths that are outputs (build directories, results), not repository files.
-OUTPUT_DIRS = re.compile(r"^(build|build-[\w-]+|results)$")
+# Paths that are outputs, not repository files: build directories, the presets' results, and
+# docs/results/, where make -C pipeline PRESET=paper results-page PAGE=... writes the page that
+# is then committed.
+OUTPUTS = re.compile(r"(build|build-[\w-]+|results|docs/results)(/|$)")
 # Wording about the project's development rather than the project.
 HISTORY = re.compile(r"\bissues?\b|\bsession|budget|this branch|branch point|another engineer|"
                      r"other engineers|preset owner", re.IGNORECASE)
@@ -107,7 +109,8 @@ def repository_files(root):
     except (OSError, subprocess.CalledProcessError):
         found = set()
         for top, dirs, files in os.walk(root):
-            dirs[:] = [d for d in dirs if d != ".git" and not OUTPUT_DIRS.match(d)]
+            dirs[:] = [d for d in dirs if d != ".git" and
+                       not OUTPUTS.match(os.path.relpath(os.path.join(top, d), root))]
             found.update(os.path.relpath(os.path.join(top, f), root) for f in files)
         return found
 
@@ -654,7 +657,7 @@ def path_problems(text, repo):
     out = []
     for m in repo.path_pattern.finditer(text):
         path = m.group(0).rstrip(".,:;-")
-        if OUTPUT_DIRS.match(path.split("/")[0]) or text[:m.start()].endswith("]("):
+        if OUTPUTS.match(path) or text[:m.start()].endswith("]("):
             continue  # an output, or a link's target (relative to its page: link_problems)
         if not path_exists(path, repo):
             out.append(f"{path}: no such file or directory in the repository")
