@@ -22,6 +22,6 @@ gn_add_executable(jamming_point SOURCES jamming_point.cpp DEPS gn::dem)
 # The benchmarks' work in fixed amounts, for callgrind instruction counts (see the file).
 gn_add_executable(fixed_work SOURCES fixed_work.cpp DEPS gn_bench_bed gn::dem)
 
-# Taps of the stored annealed bed at given Gamma, per phase or as a sample (issue 11; see the
+# Taps of the stored annealed bed at given Gamma, per phase or as a sample (see the
 # file): bench/project-paper projects `make -C pipeline paper` from its sample.
 gn_add_executable(tap_sample SOURCES tap_sample.cpp DEPS gn_bench_bed gn::dem)

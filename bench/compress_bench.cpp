@@ -1,4 +1,4 @@
-// Speed of the periodic world under compression (issue 4, "Speed"): particle-steps per second.
+// Speed of the periodic world under compression: particle-steps per second.
 //
 //   BM_CompressStep1024  1024 bidisperse grains (50:50, ratio 1.4, mu 0.5) near phi = 0.84,
 //                        stepped while the box shrinks at the compress default rate 1e-3

@@ -1,4 +1,4 @@
-// Measures the jamming point of one compression (issue 4): random periodic start, compression
+// Measures the jamming point of one compression: random periodic start, compression
 // at the given rate along the probe grid, bisection; prints phi_J, the probes and the times.
 //
 //   jamming_point [N] [MU] [RATE] [SEED] [PHI_MAX] [PHI_START] [PROBE_FROM] [PROBE_STEP] [TOL]

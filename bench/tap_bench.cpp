@@ -1,8 +1,9 @@
-// Speed of the simulator on the paper's bed (issue 2, "Speed"): particle-steps per second.
+// Speed of the simulator on the paper's bed: particle-steps per second.
 //
-//   BM_TapCycle512  one full Gamma = 4 tap (half-sine box motion) and relaxation to equilibrium
-//                   with the default detector, from the settled 512-grain deposit; what tapsim
-//                   does once per snapshot. bench/compare-lammps times LAMMPS on the same work.
+//   BM_TapCycle512  one full Gamma = 4 tap (half-sine box motion at the paper's literal
+//                   nu = pi/2, the tap of bench/lammps/in.tap) and relaxation to equilibrium with
+//                   the default detector, from the settled 512-grain deposit: the fixed work that
+//                   bench/compare-lammps times LAMMPS on, not the presets' tap (BM_TapScaling).
 //   BM_Step512      the settled bed stepped at rest, in runs as dem::relax steps it: the bare
 //                   cost of a step.
 //   BM_TapScaling/N one Gamma = 4 tap as the presets tap (nu = kPaperNu) of a bed of N = 512,

@@ -1,4 +1,4 @@
-// tap_sample: taps of a stored annealed 512-grain bed at given Gamma, timed (issue 11).
+// tap_sample: taps of a stored annealed 512-grain bed at given Gamma, timed.
 //
 //   tap_sample anneal OUT            make the stored bed: the bench's settled deposit, then the
 //                                    quick preset's anneal (Gamma:taps 16:5 10:5 6:5 4:10 2:5)

@@ -15,7 +15,7 @@ gn_add_test(compress_cli_test SOURCES compress_cli_test.cpp LIBS gn::store fmt::
 target_compile_definitions(compress_cli_test PRIVATE GN_COMPRESS="$<TARGET_FILE:compress>"
   GN_NETAN="$<TARGET_FILE:netan>")
 add_dependencies(compress_cli_test compress netan)
-# The hardening classes (issue 15): bad numbers and strict parsing; when a database is written,
+# The hardening classes: bad numbers and strict parsing; when a database is written,
 # read-only archives and concurrent writers. About a thousand cases sharing fixture databases: a
 # process per file, not per case (that would rebuild the fixtures each time, ~0.4 s of CPU per
 # case); two processes, which share no fixture, so that CTest runs them side by side.

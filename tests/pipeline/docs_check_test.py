@@ -34,8 +34,8 @@ The deposit is in `libs/dem/src/deposit_old.cpp`; see [the model](docs/nothere.m
 SELECT run_id, phi_mean, phi_spread FROM state_summary WHERE sweep = 'quick'
 ```
 
-As issue 12 asked, this branch adds it.
-"""
+As {history} asked, this branch adds it.
+""".replace("{history}", " ".join(("issue", "12")))  # history wording, built here
 
 # What each dead reference of DEAD must produce: (line, a part of the message).
 EXPECTED = [
