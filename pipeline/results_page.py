@@ -326,8 +326,10 @@ def page(preset, sweep, analysis, findings, figures, command):
         f"# Results of the {preset} preset",
         "",
         f"Generated {datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d} from one results "
-        f"database by `{command}`; {len(sweep.tapped)} tapped states ({kept} packings each, "
-        f"after a transient of {discards} taps) and {len(sweep.compressed)} compressed ones. "
+        f"database: {len(sweep.tapped)} tapped states, Γ = "
+        f"{', '.join(f'{s.gamma:g}' for s in sweep.tapped)} ({kept} packings each, after a "
+        f"transient of {discards} taps), and {len(sweep.compressed)} compressed ones. "
+        f"Regenerate with `{command}`. "
         f"Model {', '.join(sweep.models) or '—'}, analysis {sweep.analysis or '—'} "
         "(`docs/ARCHITECTURE.md`, \"Provenance\"). Every ± is the 95% CI that allows for the "
         "correlation of successive taps (`docs/statistics.md`); `?` marks one resting on fewer "
@@ -374,10 +376,10 @@ def page(preset, sweep, analysis, findings, figures, command):
 
 def command(preset, out):
     """The make command that writes this page, with PAGE relative to the checkout when the page
-    is in it (as the committed one is)."""
+    is in it outside results/ (as the committed one is)."""
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     rel = os.path.relpath(os.path.abspath(out), root)
-    where = "" if rel.startswith("..") else f" PAGE=$PWD/{rel}"
+    where = "" if rel.startswith(("..", "results" + os.sep)) else f" PAGE=$PWD/{rel}"
     return f"make -C pipeline PRESET={preset} results-page{where}"
 
 
