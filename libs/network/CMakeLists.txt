@@ -1,5 +1,6 @@
 # gn::network: contact and force networks of a packing (graphs, distances, bridges, planar
-# faces, force thresholds, histograms, force moment tensor). Knows nothing of SQLite or the DEM.
+# faces, force thresholds, histograms, force moment tensor, hexatic order). Knows nothing of
+# SQLite or the DEM.
 gn_add_library(network
   SOURCES
     src/packing.cpp
@@ -12,6 +13,8 @@ gn_add_library(network
     src/force_networks.cpp
     src/force_histogram.cpp
     src/force_moment.cpp
+    src/near_neighbours.cpp
+    src/hexatic_order.cpp
     src/snapshot_analysis.cpp
     src/csv_packing.cpp
     src/import_frame.cpp

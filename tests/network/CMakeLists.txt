@@ -10,6 +10,7 @@ gn_add_test(network_test
     force_networks_test.cpp
     force_histogram_test.cpp
     force_moment_test.cpp
+    hexatic_order_test.cpp
     csv_packing_test.cpp
     csv_fuzz_test.cpp
     packing_import_test.cpp
