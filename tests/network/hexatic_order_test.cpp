@@ -13,6 +13,7 @@
 
 #include "gn/core/rng.hpp"
 #include "gn/network/near_neighbours.hpp"
+#include "gn/network/snapshot_analysis.hpp"
 #include "hexatic_reference.hpp"
 #include "test_packings.hpp"
 
@@ -193,6 +194,18 @@ TEST(HexaticOrder, ATriangularTorusIsCrystallineEverywhere) {
     EXPECT_EQ(all.crystalline_fraction, 1.0) << sites;
     EXPECT_NEAR(*all.mean_psi6, 1.0, kRoundOff) << sites;
   }
+}
+
+TEST(HexaticOrder, SnapshotAnalysisReportsTheOrderRegionAndTheWholePacking) {
+  const Packing p = test::packing_of(test::triangular_grid(kColumns, kRows), 0.5, 1.01);
+  AnalysisConfig config;
+  config.order_region = kInnerRows;
+  SnapshotAnalysis analysis(p, config);
+  analysis.run();
+  const HexaticOrder order = measured(p);
+  EXPECT_EQ(analysis.report().order, order.over(kInnerRows));
+  EXPECT_EQ(analysis.report().order_whole, order.over(Region::whole()));
+  EXPECT_EQ(analysis.report().order.crystalline_fraction, 0.8);
 }
 
 // --- the cell list against every pair ----------------------------------------------------------

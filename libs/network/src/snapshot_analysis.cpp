@@ -1,4 +1,4 @@
-// Orchestrates the per-snapshot analyses over the contact and force regions.
+// Orchestrates the per-snapshot analyses over the contact, force and order regions.
 #include "gn/network/snapshot_analysis.hpp"
 
 #include "gn/network/components.hpp"
@@ -62,6 +62,11 @@ void SnapshotAnalysis::run() {
   sigma.run();
   report_.sigma = sigma.sigma();
   report_.sigma_wall_skipped = sigma.n_wall_skipped();
+
+  HexaticOrder order(packing_);
+  order.run();
+  report_.order = order.over(config_.order_region);
+  report_.order_whole = order.over(Region::whole());
 }
 
 }  // namespace gn::network

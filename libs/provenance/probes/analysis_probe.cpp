@@ -1,12 +1,14 @@
 // The analysis probe: netan analyze's per-snapshot analysis (gn::network::SnapshotAnalysis:
 // contact network, polygons, force networks over the default f* grid, P(f_n), Sigma, polygon
-// forces) on a fixed packing, whose full report makes the analysis identity. The packing is
-// made here, not by gn::dem, so that a change of the physics leaves this identity alone: a
-// jittered triangular lattice of 150 sites with vacancies and broken bonds (faces of 3 to 8 and
-// more sides), forces drawn from a seeded generator, floor and wall contacts with their contact
-// points; analysed over the whole packing and over a slab (the regions of netan), and as a
-// periodic packing (the minimum image).
+// forces, hexatic order) on a fixed packing, whose full report makes the analysis identity. The
+// packing is made here, not by gn::dem, so that a change of the physics leaves this identity
+// alone: a jittered triangular lattice of 150 sites with vacancies and broken bonds (faces of 3
+// to 8 and more sides), forces drawn from a seeded generator, floor and wall contacts with their
+// contact points; analysed over the whole packing and over slabs (the regions of netan), and as
+// a periodic packing (the minimum image). The jitter leaves psi6 just below 1 and the vacancies
+// give grains fewer than six neighbours, so both sides of the crystal rule occur.
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -78,6 +80,14 @@ void append_report(std::string& bytes, const net::SnapshotReport& r) {
   for (const double s : {r.sigma(0, 0), r.sigma(0, 1), r.sigma(1, 0), r.sigma(1, 1)})
     append(bytes, s);
   append(bytes, r.sigma_wall_skipped);
+  for (const net::RegionOrder& o : {r.order, r.order_whole}) {
+    append(bytes, o.n_grains);
+    append(bytes, o.n_crystalline);
+    for (const std::optional<double>& v : {o.mean_psi6, o.crystalline_fraction}) {
+      append(bytes, v.has_value());
+      append(bytes, v.value_or(0.0));
+    }
+  }
 }
 
 void analyse(std::string& bytes, const net::Packing& packing, const net::AnalysisConfig& config) {
@@ -95,6 +105,7 @@ int main(int argc, char** argv) {
   net::AnalysisConfig slab;
   slab.contact_region = net::Region::slab(1.0, 6.0);
   slab.force_region = net::Region::slab(2.0, 5.0);
+  slab.order_region = net::Region::slab(1.5, 6.5);
   analyse(bytes, walled, slab);
   net::Packing periodic = walled;
   std::erase_if(periodic.contacts, [](const net::PackingContact& c) { return c.j < 0; });

@@ -1,4 +1,5 @@
-// The full analysis of one packing: contact network, polygons, force networks, P(f_n), Sigma.
+// The full analysis of one packing: contact network, polygons, force networks, P(f_n), Sigma,
+// hexatic order.
 #pragma once
 
 #include <vector>
@@ -6,6 +7,7 @@
 #include "gn/core/vec.hpp"
 #include "gn/network/force_histogram.hpp"
 #include "gn/network/force_networks.hpp"
+#include "gn/network/hexatic_order.hpp"
 #include "gn/network/packing.hpp"
 #include "gn/network/polygon_census.hpp"
 #include "gn/network/region.hpp"
@@ -15,10 +17,13 @@ namespace gn::network {
 
 /// What to analyse. Regions follow the paper: the topology of §3 over `contact_region`, the
 /// force metrics of §4-5 over `force_region` (the caller passes the paper's force slab, 10 d high
-/// centred 10 d above the floor, for tapped beds; both default to the whole packing).
+/// centred 10 d above the floor, for tapped beds; both default to the whole packing). The
+/// hexatic order is measured over `order_region` (netan passes the phi slab) and over the whole
+/// packing.
 struct AnalysisConfig {
   Region contact_region = Region::whole();
   Region force_region = Region::whole();
+  Region order_region = Region::whole();
   std::vector<double> fstars = default_fstar_grid();  ///< f* grid
   double histogram_bin_width = 0.1;                   ///< in units of <F_n>
 };
@@ -41,6 +46,8 @@ struct SnapshotReport {
   Histogram fn_histogram;                       ///< P(f_n) over force_region
   Mat2 sigma = Mat2::Zero();   ///< force moment tensor over the grains of force_region
   int sigma_wall_skipped = 0;  ///< wall contacts without a contact point, left out of sigma
+  RegionOrder order;           ///< hexatic order over order_region
+  RegionOrder order_whole;     ///< hexatic order over every grain
 };
 
 /// Runs everything for one packing (what `netan analyze` does per snapshot and what the
