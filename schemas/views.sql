@@ -33,12 +33,14 @@ DROP VIEW IF EXISTS state_runs;
 DROP VIEW IF EXISTS analysed_states;
 
 -- Every analysed snapshot with the quantities of a state summary. A snapshot without polygons
--- has no polygon_counts rows: its counts are 0 here.
+-- has no polygon_counts rows: its counts are 0 here. The hexatic order (schemas/010_order.sql)
+-- is NULL where it is undefined or was not measured (analyses made before schema version 10).
 CREATE VIEW analysed_states AS
   SELECT m.analysis_id, s.snapshot_id, s.run_id, r.tool, s.seq, s.gamma, s.phi, s.flags,
          m.mean_degree, m.mean_path, m.diameter, m.sigma_trace, m.mean_fn,
          coalesce(c.n3, 0) AS n3, coalesce(c.n4, 0) AS n4, coalesce(c.n5, 0) AS n5,
-         coalesce(c.n6, 0) AS n6, coalesce(c.n7, 0) AS n7, coalesce(c.n8plus, 0) AS n8plus
+         coalesce(c.n6, 0) AS n6, coalesce(c.n7, 0) AS n7, coalesce(c.n8plus, 0) AS n8plus,
+         m.psi6_slab, m.crystalline_slab, m.psi6_bed, m.crystalline_bed
   FROM network_metrics m
   JOIN snapshots s USING (snapshot_id)
   JOIN runs r ON r.run_id = s.run_id
@@ -73,7 +75,8 @@ CREATE VIEW state_snapshots AS
          CASE sr.state_kind WHEN 'compressed' THEN a.seq ELSE 0 END AS state_seq,
          sr.discard, a.snapshot_id, a.run_id, a.tool, a.seq, a.gamma, a.phi, a.flags,
          a.mean_degree, a.mean_path, a.diameter, a.sigma_trace, a.mean_fn,
-         a.n3, a.n4, a.n5, a.n6, a.n7, a.n8plus
+         a.n3, a.n4, a.n5, a.n6, a.n7, a.n8plus,
+         a.psi6_slab, a.crystalline_slab, a.psi6_bed, a.crystalline_bed
   FROM analysed_states a JOIN state_runs sr ON sr.run_id = a.run_id
   WHERE a.seq > sr.discard AND a.seq > 0;
 
@@ -92,22 +95,31 @@ CREATE VIEW quantities (quantity, position, x_kind, label, description) AS VALUE
   ('n7', 9, NULL, 'heptagons', 'polygons with 7 sides'),
   ('n8plus', 10, NULL, '8+ polygons', 'polygons with 8 or more sides'),
   ('sigma_trace', 11, NULL, 'Tr Σ', 'trace of the force moment tensor, force region'),
-  ('fn_giant', 12, 'fstar', 'giant component',
+  ('psi6_slab', 12, NULL, 'ψ6 (φ slab)',
+   'mean local hexatic order psi6 of the grains of the phi slab (neighbours: centres closer than '
+   || '1.2 (r_i + r_j)); tapped: the slab phi is measured in, compressed: the whole box'),
+  ('crystalline_slab', 13, NULL, 'crystalline (φ slab)',
+   'fraction of the phi slab''s grains in a crystal: 6 neighbours and psi6 > 0.8'),
+  ('psi6_bed', 14, NULL, 'ψ6 (bed)', 'mean local hexatic order psi6 of every grain'),
+  ('crystalline_bed', 15, NULL, 'crystalline (bed)',
+   'fraction of all grains in a crystal: 6 neighbours and psi6 > 0.8'),
+  ('fn_giant', 16, 'fstar', 'giant component',
    'force network F_n > f*<F_n>: largest cluster / grains of the force region at f* = 0'),
-  ('fn_mean_path', 13, 'fstar', '⟨l⟩', 'force network: mean shortest-path length'),
-  ('fn_n3', 14, 'fstar', 'triangles', 'force network: polygons with 3 sides'),
-  ('fn_n4', 15, 'fstar', 'squares', 'force network: polygons with 4 sides'),
-  ('fn_n5', 16, 'fstar', 'pentagons', 'force network: polygons with 5 sides'),
-  ('fn_n6', 17, 'fstar', 'hexagons', 'force network: polygons with 6 sides'),
-  ('fn_n7', 18, 'fstar', 'heptagons', 'force network: polygons with 7 sides'),
-  ('pfn', 19, 'bin_centre', 'P(f_n)',
+  ('fn_mean_path', 17, 'fstar', '⟨l⟩', 'force network: mean shortest-path length'),
+  ('fn_n3', 18, 'fstar', 'triangles', 'force network: polygons with 3 sides'),
+  ('fn_n4', 19, 'fstar', 'squares', 'force network: polygons with 4 sides'),
+  ('fn_n5', 20, 'fstar', 'pentagons', 'force network: polygons with 5 sides'),
+  ('fn_n6', 21, 'fstar', 'hexagons', 'force network: polygons with 6 sides'),
+  ('fn_n7', 22, 'fstar', 'heptagons', 'force network: polygons with 7 sides'),
+  ('pfn', 23, 'bin_centre', 'P(f_n)',
    'density of f_n = F_n/<F_n> in the force region (a bin a packing lacks counts as 0)'),
-  ('polygon_fn', 20, 'sides', 'polygon F_n',
+  ('polygon_fn', 24, 'sides', 'polygon F_n',
    'mean F_n on a polygon''s contacts / <F_n>, over the packings that have such polygons');
 
 -- The long form: one row per state, quantity, x and snapshot (in state_snapshots), the one
 -- definition of each quantity's per-packing value. A NULL value (a giant component of a force
--- region without grains) does not count.
+-- region without grains; the order of an analysis made before schema version 10) does not count:
+-- a state without any value of a quantity has no statistics of it, and NULL in state_summary.
 CREATE VIEW state_values AS
   WITH fn AS (
     SELECT sd.analysis_id, sd.state_kind, sd.state_run, sd.state_seq, sd.run_id, sd.seq,
@@ -144,6 +156,14 @@ CREATE VIEW state_values AS
                    n8plus FROM state_snapshots
   UNION ALL SELECT analysis_id, state_kind, state_run, state_seq, run_id, seq, 'sigma_trace', 0.0,
                    sigma_trace FROM state_snapshots
+  UNION ALL SELECT analysis_id, state_kind, state_run, state_seq, run_id, seq, 'psi6_slab', 0.0,
+                   psi6_slab FROM state_snapshots
+  UNION ALL SELECT analysis_id, state_kind, state_run, state_seq, run_id, seq, 'crystalline_slab',
+                   0.0, crystalline_slab FROM state_snapshots
+  UNION ALL SELECT analysis_id, state_kind, state_run, state_seq, run_id, seq, 'psi6_bed', 0.0,
+                   psi6_bed FROM state_snapshots
+  UNION ALL SELECT analysis_id, state_kind, state_run, state_seq, run_id, seq, 'crystalline_bed',
+                   0.0, crystalline_bed FROM state_snapshots
   UNION ALL SELECT analysis_id, state_kind, state_run, state_seq, run_id, seq, 'fn_giant', fstar,
                    giant FROM fn
   UNION ALL SELECT analysis_id, state_kind, state_run, state_seq, run_id, seq, 'fn_mean_path',

@@ -203,7 +203,7 @@ TEST(Provenance, AVersionSevenDatabaseMigratesWithUnknownIdentitiesThatMatchNoth
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "2\n");  // not the finished run 1 of an unknown model
   EXPECT_NE(r.err.find("unknown"), std::string::npos) << r.err;
-  EXPECT_EQ(number(db, "PRAGMA user_version"), 9);
+  EXPECT_EQ(number(db, "PRAGMA user_version"), 10);
   EXPECT_EQ(text(db, "SELECT model_identity || ' ' || build FROM runs WHERE run_id = 1"),
             "unknown unknown");
   EXPECT_EQ(text(db, "SELECT analysis_identity || ' ' || build FROM analyses"), "unknown unknown");

@@ -41,13 +41,19 @@ def add_run(con, run_id, tool, seed, params):
                 (run_id, tool, f"u{run_id}", seed, params))
 
 
-def add_snapshot(con, run_id, seq, phi, k=4.0, flags=0):
+def add_snapshot(con, run_id, seq, phi, k=4.0, flags=0, order=(None, None, None, None)):
+    """A snapshot and its metrics; order: (psi6_slab, crystalline_slab, psi6_bed,
+    crystalline_bed), NULL by default (as an analysis made before schema 010)."""
     cur = con.execute("INSERT INTO snapshots (run_id, seq, gamma, phi, sim_time, steps,"
                       " relax_time, n_particles, n_contacts, n_rattlers, flags, box_width)"
                       " VALUES (?, ?, 2, ?, 0, 0, 0, 10, 20, 0, ?, 5)",
                       (run_id, seq, phi, flags))
-    con.execute("INSERT INTO network_metrics VALUES (?, 1, 10, 20, ?, 1, 10, 45, 45, 1.0, 1,"
-                " 1.0, 1, 0, 0, 1, 2)", (cur.lastrowid, k))
+    con.execute("INSERT INTO network_metrics (snapshot_id, analysis_id, n_nodes, n_edges,"
+                " mean_degree, n_components, giant_size, sum_dist, n_pairs, mean_path, diameter,"
+                " mean_fn, sigma_xx, sigma_xy, sigma_yx, sigma_yy, sigma_trace, psi6_slab,"
+                " crystalline_slab, psi6_bed, crystalline_bed)"
+                " VALUES (?, 1, 10, 20, ?, 1, 10, 45, 45, 1.0, 1, 1.0, 1, 0, 0, 1, 2, ?, ?, ?, ?)",
+                (cur.lastrowid, k, *order))
 
 
 class StateViews(unittest.TestCase):
@@ -55,15 +61,19 @@ class StateViews(unittest.TestCase):
         self.dir = tempfile.TemporaryDirectory()
         self.path = os.path.join(self.dir.name, "t.db")
         self.con = con = database(path=self.path)
-        # A tapsim run of 8 taps (seq 0 the start packing) with phi = 0.80 + 0.01 seq.
+        # A tapsim run of 8 taps (seq 0 the start packing) with phi = 0.80 + 0.01 seq and a
+        # hexatic order that follows it.
         add_run(con, 1, "tapsim", 1, "gamma=2;seed=1;taps=8")
         for seq in range(9):
-            add_snapshot(con, 1, seq, 0.80 + 0.01 * seq, flags=1 if seq == 7 else 0)
-        # Two compress runs differing only in the seed, and one with another n.
+            add_snapshot(con, 1, seq, 0.80 + 0.01 * seq, flags=1 if seq == 7 else 0,
+                         order=(0.70 + 0.01 * seq, 0.25 + 0.05 * seq, 0.6, 0.2))
+        # Two compress runs differing only in the seed, and one with another n whose order was
+        # not measured.
         for run_id, seed, n in ((2, 1, 64), (3, 2, 64), (4, 3, 32)):
             add_run(con, run_id, "compress", seed, f"n={n};phi=0.82,0.85;seed={seed}")
-            add_snapshot(con, run_id, 1, 0.82, k=3.0 + seed)
-            add_snapshot(con, run_id, 2, 0.85, k=5.0)
+            order = (None,) * 4 if run_id == 4 else (0.5, 0.1 * seed, 0.5, 0.1 * seed)
+            add_snapshot(con, run_id, 1, 0.82, k=3.0 + seed, order=order)
+            add_snapshot(con, run_id, 2, 0.85, k=5.0, order=order)
 
     def tearDown(self):
         self.con.close()
@@ -132,6 +142,37 @@ class StateViews(unittest.TestCase):
                     "mean_degree_tau", "mean_degree_n_eff"):
             self.assertIsNone(rows[2][col], col)
         self.assertEqual(rows[2]["mean_degree_reliable"], 0)
+
+    def test_the_hexatic_order_is_a_quantity_and_null_where_it_was_not_measured(self):
+        self.con.execute("INSERT INTO sweep_runs (run_id, discard) VALUES (1, 3)")
+        (s,) = self.summary("tapped")
+        # seq 4..8: psi6 0.74 .. 0.78 (phi's series shifted: the same var, tau and CIs),
+        # crystalline 0.45 .. 0.65, mean 0.55.
+        self.assertAlmostEqual(s["psi6_slab_mean"], 0.76, places=12)
+        self.assertAlmostEqual(s["psi6_slab_var"], s["phi_var"], places=15)
+        self.assertAlmostEqual(s["psi6_slab_ci"], s["phi_ci"], places=12)
+        self.assertAlmostEqual(s["crystalline_slab_mean"], 0.55, places=12)
+        self.assertAlmostEqual(s["crystalline_slab_var"], 25 * s["phi_var"], places=12)
+        self.assertAlmostEqual(s["psi6_bed_mean"], 0.6, places=12)
+        self.assertAlmostEqual(s["crystalline_bed_mean"], 0.2, places=12)
+        rows = self.summary("compressed")
+        # Seeds 1 and 2 pooled: crystalline 0.1 and 0.2, mean 0.15.
+        self.assertAlmostEqual(rows[0]["crystalline_slab_mean"], 0.15, places=12)
+        # Run 4's order was not measured: no statistics of it, NULL (never 0) in state_summary,
+        # beside its other quantities.
+        self.assertEqual(rows[2]["state_run"], 4)
+        self.assertAlmostEqual(rows[2]["mean_degree_mean"], 6.0, places=12)
+        for q in ("psi6_slab", "crystalline_slab", "psi6_bed", "crystalline_bed"):
+            for column in ("mean", "var", "ci", "ci_paper", "tau", "n_eff", "reliable"):
+                self.assertIsNone(rows[2][f"{q}_{column}"], f"{q}_{column}")
+        self.assertEqual(self.con.execute(
+            "SELECT count(*) FROM state_statistics WHERE state_run = 4 AND quantity LIKE"
+            " '%slab'").fetchone()[0], 0)
+        # The four are quantities of a whole packing, in the schema's list after Tr Sigma.
+        self.assertEqual(self.con.execute(
+            "SELECT group_concat(quantity, ' ') FROM (SELECT quantity FROM quantities WHERE"
+            " position BETWEEN 11 AND 16 ORDER BY position)").fetchone()[0],
+            "sigma_trace psi6_slab crystalline_slab psi6_bed crystalline_bed fn_giant")
 
     def test_sweep_and_role_of_the_states(self):
         con = self.con

@@ -22,7 +22,7 @@ std::int64_t pragma(Database& db, const char* name) {
 TEST(Database, NewFileGetsSchemaVersionApplicationIdAndWal) {
   TempDir dir;
   Database db(dir.file("r.db"), OpenMode::ReadWrite);
-  EXPECT_EQ(pragma(db, "user_version"), 9);  // 001_initial .. 009_statistics
+  EXPECT_EQ(pragma(db, "user_version"), 10);  // 001_initial .. 010_order
   EXPECT_EQ(pragma(db, "application_id"), kApplicationId);
   EXPECT_EQ(pragma(db, "foreign_keys"), 1);
   Statement mode(db, "PRAGMA journal_mode");

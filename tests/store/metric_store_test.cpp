@@ -34,8 +34,27 @@ SnapshotMetrics sample_metrics(std::int64_t snapshot, std::int64_t analysis) {
   m.snapshot_id = snapshot;
   m.analysis_id = analysis;
   const double third = 1.0 / 3.0;
-  m.network = {7, 12,  24.0 / 7.0,   1,     7,      30,    21,           30.0 / 21.0,
-               2, 1.5, -9.0 + third, 1e-17, -2e-17, -10.5, -19.5 + third};
+  // Last, the order: of the slab and, over the bed, a psi6 without a crystalline fraction (a
+  // value and a NULL must both come back as they were).
+  m.network = {7,
+               12,
+               24.0 / 7.0,
+               1,
+               7,
+               30,
+               21,
+               30.0 / 21.0,
+               2,
+               1.5,
+               -9.0 + third,
+               1e-17,
+               -2e-17,
+               -10.5,
+               -19.5 + third,
+               0.9 - third / 10,
+               5.0 / 7.0,
+               0.1 + third / 100,
+               {}};
   m.polygons = {
       {kContactNetworkFstar, 3, 6, 5.0 / 3.0}, {0.0, 3, 6, 5.0 / 3.0}, {0.5, 9, 1, third}};
   m.force_networks = {{0.0, 0.0, 12, 7, 7, 1, 30, 21, 30.0 / 21.0, 2},
@@ -200,7 +219,7 @@ TEST(MetricStore, AVersionOneDatabaseIsMigratedKeepingItsSnapshots) {
     EXPECT_THROW(Database(path, OpenMode::ReadOnly), UsageError);
   }
   Database db(path, OpenMode::ReadWrite);
-  EXPECT_EQ(db.schema_version(), 9);
+  EXPECT_EQ(db.schema_version(), 10);
   MetricStore store(db);
   const auto a = store.ensure_analysis("a", "v", {}).analysis_id;
   // 006 rebuilds `runs`: the run's snapshot survives it, and cascades work again afterwards.
@@ -278,10 +297,14 @@ TEST(MetricStore, AVersionTwoDatabaseIsMigratedKeepingItsAnalysesValueForValue) 
   MetricStore store(db);
   for (SnapshotMetrics m : written) {
     // Every field bit for bit, but Sigma: a version-2 database holds Sigma of the old sign, so
-    // 005_sigma_sign.sql negates it (exact: a sign flip).
+    // 005_sigma_sign.sql negates it (exact: a sign flip); and the order, which version 2 did not
+    // have: NULL after the migration (010_order.sql), not 0.
     for (double* v : {&m.network.sigma_xx, &m.network.sigma_xy, &m.network.sigma_yx,
                       &m.network.sigma_yy, &m.network.sigma_trace})
       *v = -*v;
+    for (std::optional<double>* v : {&m.network.psi6_slab, &m.network.crystalline_slab,
+                                     &m.network.psi6_bed, &m.network.crystalline_bed})
+      v->reset();
     const auto read = store.read(m.snapshot_id, analysis);
     ASSERT_TRUE(read.has_value()) << "snapshot " << m.snapshot_id;
     EXPECT_EQ(*read, m) << "snapshot " << m.snapshot_id;
@@ -355,6 +378,9 @@ TEST(MetricStore, AVersionThreeDatabaseGetsSigmaCompressionPositiveAndKeepsEvery
   expected.sigma_yy = 9.25;
   expected.sigma_trace = 19.5;
   EXPECT_EQ(m->network, expected);
+  // Analysed before the order was stored (schema 010): NULL, never 0.
+  EXPECT_FALSE(m->network.psi6_slab.has_value());
+  EXPECT_FALSE(m->network.crystalline_bed.has_value());
 }
 
 }  // namespace

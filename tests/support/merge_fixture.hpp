@@ -84,6 +84,8 @@ inline void synthetic_metrics(store::Database& db, std::int64_t run, const std::
     m.network.n_edges = 5;
     m.network.mean_degree = 5.0 / 3.0;
     m.network.mean_fn = meta.phi / 3.0;
+    m.network.psi6_slab = meta.phi / 2.0;  // and crystalline_slab NULL: a merge copies both
+    m.network.psi6_bed = meta.phi / 5.0;
     m.polygons = {{-1.0, 3, 2, meta.phi / 7.0}};
     m.force_networks = {{0.0, 0.1, 5, 6, 6, 1, 35, 15, 7.0 / 3.0, 5}};
     m.histogram = {{0, 0.0, 0.1, 5, 10.0}};

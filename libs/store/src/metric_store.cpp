@@ -89,8 +89,9 @@ std::size_t MetricStore::write(const std::vector<SnapshotMetrics>& batch) {
   Statement net(db_,
                 "INSERT INTO network_metrics (snapshot_id, analysis_id, n_nodes, n_edges,"
                 " mean_degree, n_components, giant_size, sum_dist, n_pairs, mean_path, diameter,"
-                " mean_fn, sigma_xx, sigma_xy, sigma_yx, sigma_yy, sigma_trace)"
-                " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                " mean_fn, sigma_xx, sigma_xy, sigma_yx, sigma_yy, sigma_trace, psi6_slab,"
+                " crystalline_slab, psi6_bed, crystalline_bed)"
+                " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   Statement poly(db_,
                  "INSERT INTO polygon_counts (snapshot_id, analysis_id, fstar, sides, count,"
                  " mean_fn) VALUES (?, ?, ?, ?, ?, ?)");
@@ -117,7 +118,8 @@ std::size_t MetricStore::write(const std::vector<SnapshotMetrics>& batch) {
     net.bind(5, m.mean_degree).bind(6, m.n_components).bind(7, m.giant_size);
     net.bind(8, m.sum_dist).bind(9, m.n_pairs).bind(10, m.mean_path).bind(11, m.diameter);
     net.bind(12, m.mean_fn).bind(13, m.sigma_xx).bind(14, m.sigma_xy).bind(15, m.sigma_yx);
-    net.bind(16, m.sigma_yy).bind(17, m.sigma_trace);
+    net.bind(16, m.sigma_yy).bind(17, m.sigma_trace).bind(18, m.psi6_slab);
+    net.bind(19, m.crystalline_slab).bind(20, m.psi6_bed).bind(21, m.crystalline_bed);
     net.run();
     for (const PolygonCountRow& p : s.polygons) {
       poly.bind(1, s.snapshot_id).bind(2, s.analysis_id).bind(3, p.fstar).bind(4, p.sides);
@@ -149,7 +151,8 @@ std::optional<SnapshotMetrics> MetricStore::read(std::int64_t snapshot_id,
     Statement st(db_,
                  "SELECT n_nodes, n_edges, mean_degree, n_components, giant_size, sum_dist,"
                  " n_pairs, mean_path, diameter, mean_fn, sigma_xx, sigma_xy, sigma_yx, sigma_yy,"
-                 " sigma_trace FROM network_metrics WHERE snapshot_id = ? AND analysis_id = ?");
+                 " sigma_trace, psi6_slab, crystalline_slab, psi6_bed, crystalline_bed"
+                 " FROM network_metrics WHERE snapshot_id = ? AND analysis_id = ?");
     st.bind(1, snapshot_id).bind(2, analysis_id);
     if (!st.step()) return std::nullopt;
     NetworkMetricsRow& m = s.network;
@@ -168,6 +171,10 @@ std::optional<SnapshotMetrics> MetricStore::read(std::int64_t snapshot_id,
     m.sigma_yx = st.column_double(12);
     m.sigma_yy = st.column_double(13);
     m.sigma_trace = st.column_double(14);
+    m.psi6_slab = st.column_optional_double(15);
+    m.crystalline_slab = st.column_optional_double(16);
+    m.psi6_bed = st.column_optional_double(17);
+    m.crystalline_bed = st.column_optional_double(18);
   }
   {
     Statement st(db_,

@@ -1,4 +1,4 @@
-// Network analyses and their per-snapshot metric rows (schemas/002_network.sql).
+// Network analyses and their per-snapshot metric rows (schemas/002_network.sql, 010_order.sql).
 #pragma once
 
 #include <cstdint>
@@ -34,6 +34,9 @@ struct NetworkMetricsRow {
   std::int64_t diameter = 0;
   double mean_fn = 0.0;
   double sigma_xx = 0.0, sigma_xy = 0.0, sigma_yx = 0.0, sigma_yy = 0.0, sigma_trace = 0.0;
+  /// Hexatic order (schemas/010_order.sql): mean psi6 and crystalline fraction over the phi slab
+  /// and over every grain; empty (NULL) where undefined, and in rows analysed before version 10.
+  std::optional<double> psi6_slab, crystalline_slab, psi6_bed, crystalline_bed;
   bool operator==(const NetworkMetricsRow&) const = default;
 };
 
