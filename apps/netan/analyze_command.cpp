@@ -55,10 +55,13 @@ struct AnalysisParams {
                        contact.key(), force.key(), fmt::join(fstars, ","));
   }
 
+  /// The regions resolved for one snapshot; the hexatic order always over the phi slab (and the
+  /// whole packing), whatever the options: it is no parameter of an analysis.
   [[nodiscard]] network::AnalysisConfig config_for(const store::Snapshot& s) const {
     network::AnalysisConfig c;
     c.contact_region = contact.resolve(s);
     c.force_region = force.resolve(s);
+    c.order_region = RegionSpec{.kind = RegionSpec::Kind::PhiSlab}.resolve(s);
     c.fstars = fstars;
     c.histogram_bin_width = bin_width;
     return c;
@@ -92,7 +95,11 @@ store::SnapshotMetrics to_rows(const network::SnapshotReport& r, std::int64_t sn
                r.sigma(0, 1),
                r.sigma(1, 0),
                r.sigma(1, 1),
-               r.sigma.trace()};
+               r.sigma.trace(),
+               r.order.mean_psi6,
+               r.order.crystalline_fraction,
+               r.order_whole.mean_psi6,
+               r.order_whole.crystalline_fraction};
   append_polygons(m.polygons, store::kContactNetworkFstar, r.polygons);
   for (const network::ForceNetworkRow& f : r.force_networks) {
     append_polygons(m.polygons, f.fstar, f.polygons);

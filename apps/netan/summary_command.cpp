@@ -46,9 +46,11 @@ std::vector<Quantity> read_quantities(store::Database& db) {
   return out;
 }
 
-/// One quantity of a state (state_statistics; every optional empty where it is undefined).
+/// One quantity of a state (state_statistics; every optional empty where it is undefined, all of
+/// them when the state has no value of the quantity, as the order in an analysis made before
+/// schema version 10).
 struct Stat {
-  double mean = 0.0;
+  std::optional<double> mean;
   std::optional<double> ci;        ///< correlation-aware: 1.96 sqrt(2 tau) s / sqrt(n)
   std::optional<double> ci_paper;  ///< the paper's: 1.96 s / sqrt(n)
   std::optional<double> tau, n_eff;
@@ -108,8 +110,7 @@ std::vector<StateRow> read_states(store::Database& db, std::int64_t analysis_id,
     }
     r.stats.resize(quantities.size());
     for (Stat& s : r.stats) {
-      s.mean = st.column_double(col++);
-      for (std::optional<double>* v : {&s.ci, &s.ci_paper, &s.tau, &s.n_eff})
+      for (std::optional<double>* v : {&s.mean, &s.ci, &s.ci_paper, &s.tau, &s.n_eff})
         *v = st.column_optional_double(col++);
       s.reliable = st.column_int(col++) != 0;
     }
@@ -146,12 +147,12 @@ std::vector<Cell> state_cells(std::int64_t analysis_id, const std::vector<Quanti
   for (std::size_t q = 0; q < quantities.size(); ++q) {
     const Stat st = q < s.stats.size() ? s.stats[q] : Stat{};
     const std::string& c = quantities[q].column;
-    row.push_back({fmt::format("{}_mean", c), st.mean});
+    row.push_back({fmt::format("{}_mean", c), st.mean.value_or(undefined)});
     row.push_back({fmt::format("{}_ci", c), st.ci.value_or(undefined)});
     row.push_back({fmt::format("{}_ci_paper", c), st.ci_paper.value_or(undefined)});
     row.push_back({fmt::format("{}_tau", c), st.tau.value_or(undefined)});
     row.push_back({fmt::format("{}_n_eff", c), st.n_eff.value_or(undefined)});
-    row.push_back({fmt::format("{}_reliable", c), st.reliable ? 1.0 : 0.0});
+    row.push_back({fmt::format("{}_reliable", c), st.mean ? (st.reliable ? 1.0 : 0.0) : undefined});
   }
   return row;
 }
@@ -223,8 +224,9 @@ void print_table(app::Output& out, const store::AnalysisRecord& analysis,
     out.print("\n{}  n = {} (seq {}..{}){}\n", state_name(s), s.n, s.first_seq, s.last_seq, label);
     for (std::size_t q = 0; q < quantities.size(); ++q) {
       const Stat& st = s.stats[q];
-      out.print("  {:<12} {:>12.6g} ± {:<10}{}  paper {:<10} tau {:<8} n_eff {}\n",
-                quantities[q].label, st.mean, shown(st.ci), st.ci && !st.reliable ? "?" : " ",
+      const std::string mean = st.mean ? fmt::format("{:.6g}", *st.mean) : std::string("-");
+      out.print("  {:<12} {:>12} ± {:<10}{}  paper {:<10} tau {:<8} n_eff {}\n",
+                quantities[q].label, mean, shown(st.ci), st.ci && !st.reliable ? "?" : " ",
                 shown(st.ci_paper), shown(st.tau), shown(st.n_eff));
     }
   }
@@ -245,13 +247,16 @@ int summary_command(int argc, char** argv) {
           "pooled over the compress seeds): n, mean, the 95% confidence interval allowing for\n"
           "the correlation of successive taps (ci), the paper's (ci_paper), tau_int, n_eff and\n"
           "whether the CI is reliable (n_eff >= 40), of phi, <k>, <l>, D, polygon counts (full\n"
-          "contact network) and the trace of Sigma: the state_summary view. A run's transient is "
-          "its first 500 taps unless netan transient\n"
-          "set another; the deposit (seq 0) is never counted. --sweep and --role select the\n"
-          "states whose run netan label labelled so (a compressed state: its lowest run).\n"
+          "contact network), the trace of Sigma and the hexatic order (mean psi6 and crystalline\n"
+          "fraction, phi slab and whole bed): the state_summary view. A run's transient is its\n"
+          "first 500 taps unless netan transient set another; the deposit (seq 0) is never\n"
+          "counted. --sweep and --role select the states whose run netan label labelled so (a\n"
+          "compressed state: its lowest run).\n"
           "On stdout: a table, or with --csv a header line and one line per state, or with\n"
           "--json a JSON array of one object per state with the CSV's columns as keys (an\n"
-          "undefined CI, n < 2 or a value the protocol sets: empty in CSV, null in JSON).\n\n",
+          "undefined CI, n < 2 or a value the protocol sets, and every column of a quantity the\n"
+          "analysis did not measure, such as the order before schema 10: empty in CSV, null in\n"
+          "JSON, '-' in the table).\n\n",
           vm))
     return 0;
   o.validate();

@@ -20,6 +20,7 @@
 #include "gn/store/metric_store.hpp"
 #include "gn/store/run_store.hpp"
 #include "gn/store/snapshot_store.hpp"
+#include "hexatic_reference.hpp"
 #include "process.hpp"
 #include "temp_dir.hpp"
 
@@ -148,6 +149,52 @@ TEST_F(NetanDb, ResultsDoNotDependOnTheNumberOfJobs) {
     EXPECT_EQ(*ra, *rb) << "snapshot " << id;  // every row, every double bit for bit
     EXPECT_EQ(ra->force_networks.size(), 31u);
   }
+}
+
+TEST_F(NetanDb, AnalyzeStoresTheHexaticOrderOfThePhiSlabAndTheBed) {
+  const std::string db = copy_of_bed();
+  ASSERT_EQ(netan(dir_, {"analyze", "--db", db, "-q"}).exit_code, 0);
+  store::Database d(db, store::OpenMode::ReadOnly);
+  store::SnapshotStore snapshots(d);
+  store::MetricStore metrics(d);
+  int slab_smaller = 0;
+  for (const std::int64_t id : snapshot_ids(d)) {
+    // Recomputed here from the stored grains, over every pair, and the phi slab by its
+    // definition: column_height / 2 high (the height tapsim stored), centred on the centre of
+    // mass weighted by area (r^2, the grains' mass).
+    const store::Snapshot s = snapshots.read(id);
+    test::Disks disks;
+    double area = 0.0, moment = 0.0;
+    for (const store::ParticleRow& p : s.particles) {
+      disks.x.push_back(p.x);
+      disks.y.push_back(p.y);
+      disks.r.push_back(p.r);
+      area += p.r * p.r;
+      moment += p.r * p.r * p.y;
+    }
+    ASSERT_TRUE(s.meta.column_height.has_value());
+    const double lo = moment / area - *s.meta.column_height / 4.0;
+    const double hi = moment / area + *s.meta.column_height / 4.0;
+    const test::ReferenceOrder order = test::hexatic_by_all_pairs(disks, 1.2);
+    const auto slab =
+        test::reference_region(order, [&](int i) { return disks.y[i] >= lo && disks.y[i] <= hi; });
+    const auto bed = test::reference_region(order, [](int) { return true; });
+    ASSERT_TRUE(slab && bed) << id;
+    int in_slab = 0;
+    for (const double y : disks.y) in_slab += y >= lo && y <= hi;
+    slab_smaller += in_slab < static_cast<int>(disks.y.size());
+
+    const auto m = metrics.read(id, 1);
+    ASSERT_TRUE(m.has_value()) << id;
+    // The same terms summed in the same order over the same grains: the same bits. (The slab's
+    // bounds come from the DEM's arithmetic in netan and from this one here; they differ by
+    // rounding at most, and no grain lies that close to a bound.)
+    EXPECT_EQ(m->network.psi6_slab, slab->mean_psi6) << id;
+    EXPECT_EQ(m->network.crystalline_slab, slab->crystalline) << id;
+    EXPECT_EQ(m->network.psi6_bed, bed->mean_psi6) << id;
+    EXPECT_EQ(m->network.crystalline_bed, bed->crystalline) << id;
+  }
+  EXPECT_EQ(slab_smaller, 9) << "the slab of every snapshot leaves grains out";
 }
 
 /// A hexagon of 7 touching grains (centre + 6 around) at height 10, spokes carrying F_n = 2,
@@ -381,6 +428,14 @@ TEST(NetanAnalyze, APeriodicSnapshotUsesTheTorusAndTheWholeBox) {
   EXPECT_NEAR(m->network.sigma_xx, 16.0, 1e-12);
   EXPECT_NEAR(m->network.sigma_yy, 16.0, 1e-12);
   EXPECT_NEAR(m->network.sigma_xy, 0.0, 1e-12);
+  // The order on the torus: four neighbours at right angles, psi6 = |1 - 1 + 1 - 1| / 4 = 0 up to
+  // the round-off of sin(6 theta) at multiples of pi/2 (a few 1e-16); no crystal. A periodic box
+  // has no phi slab: the slab's values are the whole box's.
+  ASSERT_TRUE(m->network.psi6_bed.has_value());
+  EXPECT_NEAR(*m->network.psi6_bed, 0.0, 1e-15);
+  EXPECT_EQ(m->network.crystalline_bed, 0.0);
+  EXPECT_EQ(m->network.psi6_slab, m->network.psi6_bed);
+  EXPECT_EQ(m->network.crystalline_slab, m->network.crystalline_bed);
 }
 
 // The arguments come after "netan"; "DB" stands for the fixture database's path.
@@ -537,11 +592,13 @@ TEST_F(NetanDb, SummaryMeansAndIntervalsMatchTheStoredRows) {
                       " (SELECT total(count) FROM polygon_counts p WHERE p.snapshot_id ="
                       " m.snapshot_id AND p.analysis_id = 1 AND p.fstar = -1 AND p.sides = 4),"
                       " (SELECT total(count) FROM polygon_counts p WHERE p.snapshot_id ="
-                      " m.snapshot_id AND p.analysis_id = 1 AND p.fstar = -1 AND p.sides >= 8)"
+                      " m.snapshot_id AND p.analysis_id = 1 AND p.fstar = -1 AND p.sides >= 8),"
+                      " m.psi6_slab, m.crystalline_slab, m.psi6_bed, m.crystalline_bed"
                       " FROM network_metrics m JOIN snapshots s USING (snapshot_id)"
                       " WHERE m.analysis_id = 1 AND s.seq > 2 ORDER BY s.seq");
-  const std::vector<std::string> names = {"phi",         "mean_degree", "mean_path", "diameter",
-                                          "sigma_trace", "n4",          "n8plus"};
+  const std::vector<std::string> names = {
+      "phi",    "mean_degree", "mean_path",        "diameter", "sigma_trace",    "n4",
+      "n8plus", "psi6_slab",   "crystalline_slab", "psi6_bed", "crystalline_bed"};
   std::vector<std::vector<double>> values(names.size());
   while (st.step()) {
     for (std::size_t q = 0; q < names.size(); ++q)
@@ -598,8 +655,40 @@ TEST_F(NetanDb, SummaryMeansAndIntervalsMatchTheStoredRows) {
   // The table names the analysis and every quantity.
   r = netan(dir_, {"summary", "--db", db});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* label : {"analysis 1", "φ", "⟨k⟩", "⟨l⟩", "D", "8+ polygons", "Tr Σ", "paper"})
+  for (const char* label : {"analysis 1", "φ", "⟨k⟩", "⟨l⟩", "D", "8+ polygons", "Tr Σ",
+                            "ψ6 (φ slab)", "crystalline (bed)", "paper"})
     EXPECT_NE(r.out.find(label), std::string::npos) << label;
+}
+
+TEST_F(NetanDb, SummaryOfAnAnalysisWithoutTheOrderShowsNoValueNotZero) {
+  // An analysis made before the order was stored (schema 010) has NULL there; as if so.
+  const std::string db = copy_of_bed();
+  ASSERT_EQ(netan(dir_, {"analyze", "--db", db, "-q"}).exit_code, 0);
+  {
+    store::Database d(db, store::OpenMode::Update);
+    d.exec(
+        "UPDATE network_metrics SET psi6_slab = NULL, crystalline_slab = NULL, psi6_bed = NULL,"
+        " crystalline_bed = NULL");
+  }
+  ASSERT_EQ(netan(dir_, {"transient", "--db", db, "--discard", "2"}).exit_code, 0);
+  auto r = netan(dir_, {"summary", "--db", db, "--csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = parse_csv(r.out);
+  ASSERT_EQ(rows.size(), 1u) << r.out;
+  EXPECT_NE(rows[0].at("mean_degree_mean"), "");
+  for (const char* q : {"psi6_slab", "crystalline_slab", "psi6_bed", "crystalline_bed"})
+    for (const char* c : {"_mean", "_ci", "_ci_paper", "_tau", "_n_eff", "_reliable"})
+      EXPECT_EQ(rows[0].at(std::string(q) + c), "") << q << c;
+  r = netan(dir_, {"summary", "--db", db, "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"psi6_slab_mean\": null"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"crystalline_bed_reliable\": null"), std::string::npos) << r.out;
+  r = netan(dir_, {"summary", "--db", db});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto line = r.out.find("ψ6 (φ slab)");
+  ASSERT_NE(line, std::string::npos) << r.out;
+  EXPECT_EQ(r.out.substr(line, r.out.find('\n', line) - line).find('0'), std::string::npos)
+      << "no number where the order is missing: " << r.out;
 }
 
 /// The rows of sweep_runs as text, in run order (NULL as "-").
