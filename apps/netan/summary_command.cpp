@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <array>
 #include <boost/program_options.hpp>
 #include <cmath>
@@ -218,6 +219,14 @@ void print_table(app::Output& out, const store::AnalysisRecord& analysis,
       "(1.96 sqrt(2 tau) s/sqrt(n)), the paper's CI (1.96 s/sqrt(n), taps independent), the\n"
       "integrated autocorrelation time tau and n_eff = n/(2 tau); '?': unreliable (n_eff < 40)\n",
       analysis.analysis_id, analysis.params);
+  // The label column as wide as the longest label, in characters (UTF-8: the bytes that do not
+  // continue a character), as fmt pads.
+  std::size_t width = 12;
+  for (const Quantity& q : quantities) {
+    const auto characters =
+        std::count_if(q.label.begin(), q.label.end(), [](char c) { return (c & 0xC0) != 0x80; });
+    width = std::max(width, static_cast<std::size_t>(characters));
+  }
   for (const StateRow& s : states) {
     const std::string label =
         s.sweep.empty() ? std::string() : fmt::format("  [sweep {}, {}]", s.sweep, s.role);
@@ -225,8 +234,8 @@ void print_table(app::Output& out, const store::AnalysisRecord& analysis,
     for (std::size_t q = 0; q < quantities.size(); ++q) {
       const Stat& st = s.stats[q];
       const std::string mean = st.mean ? fmt::format("{:.6g}", *st.mean) : std::string("-");
-      out.print("  {:<12} {:>12} ± {:<10}{}  paper {:<10} tau {:<8} n_eff {}\n",
-                quantities[q].label, mean, shown(st.ci), st.ci && !st.reliable ? "?" : " ",
+      out.print("  {:<{}} {:>12} ± {:<10}{}  paper {:<10} tau {:<8} n_eff {}\n",
+                quantities[q].label, width, mean, shown(st.ci), st.ci && !st.reliable ? "?" : " ",
                 shown(st.ci_paper), shown(st.tau), shown(st.n_eff));
     }
   }
