@@ -63,8 +63,10 @@ class Estimate:
     """A state's mean of one quantity: ci, the 95% CI allowing for correlated taps (the one that
     decides), and ci_paper, the paper's 1.96 s/sqrt(n); None where undefined (n = 1). A constant
     (a value the protocol sets, e.g. a requested phi) has no CI and is exact: it counts as 0 in a
-    comparison. reliable: the CI rests on n_eff >= 40 effective taps."""
-    mean: float
+    comparison. reliable: the CI rests on n_eff >= 40 effective taps. mean is None when the
+    analysis did not measure the quantity (the hexatic order before schema 10): shown as '—',
+    never compared."""
+    mean: Optional[float]
     ci: Optional[float]
     ci_paper: Optional[float] = None
     n_eff: Optional[float] = None
@@ -249,6 +251,8 @@ def mix(weighted, stem):
     """Weighted mean and CIs (mixed linearly, a conservative bound for interpolation); a CI is
     None if any state's is, reliable only if every state's is."""
     parts = [(s.values[stem], w) for s, w in weighted]
+    if any(e.mean is None for e, _ in parts):
+        return Estimate(None, None)
     bounds = [e.bound() for e, _ in parts]
     papers = [0.0 if e.constant else e.ci_paper for e, _ in parts]
     return Estimate(sum(w * e.mean for e, w in parts),
@@ -260,8 +264,8 @@ def mix(weighted, stem):
 
 def verdict(a, b):
     """Whether two estimates' CIs separate ('sep', 'unsure' with an unreliable CI), overlap
-    ('ovl'), or cannot be compared ('none': a CI is undefined)."""
-    if a.bound() is None or b.bound() is None:
+    ('ovl'), or cannot be compared ('none': a CI or a mean is undefined)."""
+    if a.mean is None or b.mean is None or a.bound() is None or b.bound() is None:
         return "none"
     if abs(b.mean - a.mean) <= a.bound() + b.bound():
         return "ovl"
@@ -273,7 +277,7 @@ def compare(state, weighted, labels):
     cells = []
     for stem in state.values:
         a, b = state.values[stem], mix(weighted, stem)
-        rel = (b.mean - a.mean) / abs(a.mean) if a.mean else float("nan")
+        rel = (b.mean - a.mean) / abs(a.mean) if a.mean and b.mean is not None else float("nan")
         cells.append(Cell(labels.get(stem, stem), a, b, rel, verdict(a, b)))
     return cells
 
@@ -339,7 +343,9 @@ def analyse(sweep):
 
 def fmt(e, digits=4):
     """mean ± CI (the correlation-aware one; '?' when unreliable, '—' when undefined); a
-    constant without a CI."""
+    constant without a CI; '—' alone for a quantity the analysis did not measure."""
+    if e.mean is None:
+        return "—"
     if e.constant:
         return f"{e.mean:.{digits}g}"
     if e.ci is None:
@@ -420,6 +426,13 @@ def state_table(states, title, labels, checks=None):
     return (f"<h2>{title}</h2><table><tr><th>{'Γ' if tapped else 'requested φ no.'}</th>"
             f"<th>n</th><th>φ ± CI</th><th>φ: paper's CI</th><th>φ: n_eff</th>{head}</tr>"
             f"{''.join(rows)}</table>")
+
+
+ORDER_NOTE = ("<p>ψ6: a grain's local hexatic order, |mean of exp(6iθ) over its neighbours|, the "
+              "grains whose centres are closer than 1.2 (r_i + r_j), θ the angle of the bond "
+              "(1 in a perfect hexagon, 0 on a square lattice); crystalline: the fraction of the "
+              "grains with 6 neighbours and ψ6 &gt; 0.8; each over the φ slab and over the whole "
+              "bed (<code>docs/network.md</code>, \"Hexatic order\").</p>")
 
 
 LEGEND = ("A cell is the relative difference (second − first)/|first|; <span class=\"sep\">"
@@ -560,6 +573,7 @@ def report_html(preset, sweep, analysis, figures):
         key_test_html(sweep, analysis),
         stationarity_note(sweep.tapped, analysis.checks), capped_note(sweep.tapped),
         state_table(sweep.tapped, "Tapped states", sweep.labels, analysis.checks),
+        ORDER_NOTE if "crystalline_slab" in sweep.labels else "",
     ]
     if sweep.compressed:
         parts.append(state_table(sweep.compressed, "Compressed states", sweep.labels))

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Unit tests of pipeline/report.py's analysis (the branch test at equal phi, the stdout summary
-and the stationarity check) on small synthetic states whose answers are worked out by hand in the
-comments."""
+and the stationarity check) and of its state table, on small synthetic states whose answers are
+worked out by hand in the comments."""
+import html
 import os
+import re
 import sys
 import unittest
 
@@ -14,7 +16,7 @@ from report import Estimate  # noqa: E402
 
 # The quantities and their names, as the schema's view `quantities` gives them (a subset).
 LABELS = {"phi": "φ", "mean_degree": "⟨k⟩", "n3": "triangles", "n4": "squares",
-          "n6": "hexagons"}
+          "n6": "hexagons", "crystalline_slab": "crystalline (φ slab)"}
 
 
 def state(gamma, phi, n3=(0.0, 0.0), n4=(0.0, 0.0), n=10, halves=(), phi_range=(0.0, 0.01),
@@ -134,6 +136,51 @@ class StdoutSummary(unittest.TestCase):
         self.assertTrue(lines[9].startswith("secondary pairs"), lines[9])
         self.assertTrue(lines[10].startswith("  Γ = 2 vs 6: "), lines[10])
         self.assertEqual(len(lines), 11)
+
+
+def table_cells(page):
+    """The header and the cells of each row of one state table, as displayed."""
+    rows = re.findall(r"<tr>(.*?)</tr>", page, re.S)
+    head = [html.unescape(h) for h in re.findall(r"<th>(.*?)</th>", rows[0], re.S)]
+    return head, [[html.unescape(c) for c in re.findall(r"<td>(.*?)</td>", r, re.S)]
+                  for r in rows[1:]]
+
+
+class StateTable(unittest.TestCase):
+    def test_shows_the_crystalline_fraction_of_the_slab_with_both_cis(self):
+        ordered = state(2, (0.82, 0.002))
+        ordered.values["crystalline_slab"] = Estimate(0.4412, 0.031, 0.012, 55.0, True)
+        few = state(3, (0.81, 0.002))
+        few.values["crystalline_slab"] = Estimate(0.25, 0.04, 0.02, 12.0, False)
+        # An analysis made before the order was stored: no value, shown as such (not 0).
+        unmeasured = state(4, (0.80, 0.002))
+        unmeasured.values["crystalline_slab"] = Estimate(None, None)
+        head, rows = table_cells(report.state_table([ordered, few, unmeasured], "Tapped states",
+                                                    LABELS, checks={}))
+        # Columns: Gamma, n, phi, phi's paper CI, phi's n_eff, then the quantities after phi.
+        column = head.index("crystalline (φ slab)")
+        self.assertEqual([r[0] for r in rows], ["2", "3", "4"])
+        self.assertEqual(rows[0][column], "0.4412 ± 0.031<br><small>paper ± 0.012</small>")
+        # From fewer than 40 effective taps: the CI is marked unreliable.
+        self.assertEqual(rows[1][column], "0.25 ± 0.04?<br><small>paper ± 0.02</small>")
+        self.assertEqual(rows[2][column], "—<br><small>paper ± —</small>")
+
+    def test_a_state_without_the_order_is_never_compared_on_it(self):
+        # The branch test of SWEEP with the high branch's order missing: the crystalline cell
+        # cannot be compared ('none', no mark), the others are as before.
+        sweep = list(SWEEP)
+        for k in (3, 4):
+            sweep[k] = state(sweep[k].gamma, (sweep[k].values["phi"].mean, 0.002))
+            sweep[k].values.update(n3=SWEEP[k].values["n3"], n4=SWEEP[k].values["n4"],
+                                   crystalline_slab=Estimate(None, None))
+        sweep[1].values["crystalline_slab"] = Estimate(0.5, 0.01)
+        cells = {c.name: c for c in report.key_test(sweep, 2, LABELS)[1].cells}
+        self.assertEqual(cells["crystalline (φ slab)"].verdict, "none")
+        self.assertIsNone(cells["crystalline (φ slab)"].b.mean)
+        self.assertTrue(cells["triangles"].separate)
+        line = report.comparison_line(report.key_test(sweep, 2, LABELS)[1])
+        self.assertTrue(line.endswith("crystalline (φ slab) +nan%"), line)
+        self.assertIn("triangles +37.5%*", line)
 
 
 class Stationarity(unittest.TestCase):

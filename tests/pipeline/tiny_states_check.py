@@ -3,8 +3,9 @@
 95% CIs (the correlation-aware one with tau, n_eff and its reliability, and the paper's) in
 report.html (as displayed), netan summary --csv (data/summary_all.csv) and the SQL data files
 (data/tapped.csv, data/compressed.csv; the state's n in the figure data), the compressed seeds
-pooled alike, and the report's phi of each tapped state recomputed here from the raw snapshots
-(mean, the paper's CI, and tau by Sokal's window written out again below).
+pooled alike, every quantity measured in every state (the hexatic order included), and the
+report's phi of each tapped state recomputed here from the raw snapshots (mean, the paper's CI,
+and tau by Sokal's window written out again below).
 Usage: tiny_states_check.py OUT_DIR DISCARD N_SEEDS   (exit 1 with one line per failure)"""
 import csv
 import html
@@ -40,6 +41,8 @@ def shown(value, digits):
 
 def displayed(row, stem, digits):
     """What report.fmt shows for a quantity of a state's netan summary row."""
+    if row[stem + "_mean"] in ("", None):
+        return "—"
     mean = f"{float(row[stem + '_mean']):.{digits}g}"
     if row[stem + "_ci"] in ("", None):
         return mean if row[stem + "_ci_paper"] in ("", None) and int(row["n"]) > 1 else \
@@ -92,6 +95,11 @@ def main(out, discard, n_seeds):
                                                                   for x in COLUMNS]:
                 if not close(r[col], netan[key][col]):
                     fail(f"state {key} {col}: {kind}.csv {r[col]}, netan {netan[key][col]}")
+    # A fresh analysis measures every quantity of every state: none is missing (NULL).
+    for key, row in netan.items():
+        for stem in stems:
+            if row[stem + "_mean"] in ("", None):
+                fail(f"state {key}: no {stem}_mean in netan summary")
     # Pooling: each compressed state pools one packing per seed, in every consumer.
     for r in sql["compressed"]:
         if (int(r["n"]), int(r["runs"])) != (n_seeds, n_seeds):
