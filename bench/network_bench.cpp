@@ -1,5 +1,6 @@
-// Benchmarks of gn::network: the full analysis of one 512-grain packing (contact network and
-// 31 force thresholds), the work `netan analyze` does per snapshot.
+// Benchmarks of gn::network: the full analysis of one 512-grain packing (contact network, 31
+// force thresholds and the hexatic order), the work `netan analyze` does per snapshot, and the
+// hexatic order alone.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include "gn/core/rng.hpp"
 #include "gn/dem/world.hpp"
 #include "gn/network/graph.hpp"
+#include "gn/network/hexatic_order.hpp"
 #include "gn/network/packing.hpp"
 #include "gn/network/shortest_paths.hpp"
 #include "gn/network/snapshot_analysis.hpp"
@@ -66,7 +68,7 @@ BENCHMARK(BM_AnalyzeWholeBed512)->Unit(benchmark::kMicrosecond);
 // over the whole bed, force metrics over the force slab (10 d high, centred 10 d above the
 // floor): the workload. BM_AnalyzeWholeBed512 is the harder case of a force region as
 // large as the bed, on a synthetic lattice-like bed.
-void BM_AnalyzeSnapshot512(benchmark::State& state) {
+Packing settled_packing() {
   const gn::dem::World& bed = gn::bench::settled_bed();
   Packing p;
   p.x = bed.particles().x;
@@ -74,6 +76,11 @@ void BM_AnalyzeSnapshot512(benchmark::State& state) {
   p.r = bed.particles().r;
   for (const auto& c : bed.contacts())
     p.contacts.push_back({c.i, c.j, c.fn, c.ft, gn::Vec2(c.cx, c.cy)});
+  return p;
+}
+
+void BM_AnalyzeSnapshot512(benchmark::State& state) {
+  const Packing p = settled_packing();
   gn::network::AnalysisConfig cfg;
   cfg.force_region = gn::network::Region::slab(5.0, 15.0);
   for (auto _ : state) {
@@ -85,6 +92,18 @@ void BM_AnalyzeSnapshot512(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_AnalyzeSnapshot512)->Unit(benchmark::kMicrosecond);
+
+// The hexatic order of the same packing: the cell-list search and psi6 of every grain, the part
+// of BM_AnalyzeSnapshot512 that the order adds.
+void BM_HexaticOrder512(benchmark::State& state) {
+  const Packing p = settled_packing();
+  for (auto _ : state) {
+    gn::network::HexaticOrder order(p);
+    order.run();
+    benchmark::DoNotOptimize(order.psi6().data());
+  }
+}
+BENCHMARK(BM_HexaticOrder512)->Unit(benchmark::kMicrosecond);
 
 // <l> and D alone on the same contact network, for comparison with igraph / NetworkX.
 void BM_AllPairs512(benchmark::State& state) {

@@ -186,12 +186,15 @@ TEST_F(NetanDb, AnalyzeStoresTheHexaticOrderOfThePhiSlabAndTheBed) {
 
     const auto m = metrics.read(id, 1);
     ASSERT_TRUE(m.has_value()) << id;
-    // The same terms summed in the same order over the same grains: the same bits. (The slab's
-    // bounds come from the DEM's arithmetic in netan and from this one here; they differ by
-    // rounding at most, and no grain lies that close to a bound.)
-    EXPECT_EQ(m->network.psi6_slab, slab->mean_psi6) << id;
+    // The same grains (the slab's bounds come from the DEM's arithmetic in netan and from this one
+    // here: they differ by rounding at most, and no grain lies that close to a bound). psi6 by
+    // two formulas for exp(6 i theta) (the reference's trigonometry, netan's powers of the unit
+    // bond), which round by a few 1e-16 a term: 1e-13 is far above that, far below any real
+    // difference. The crystalline fractions count the same grains: exact.
+    ASSERT_TRUE(m->network.psi6_slab && m->network.psi6_bed) << id;
+    EXPECT_NEAR(*m->network.psi6_slab, slab->mean_psi6, 1e-13) << id;
     EXPECT_EQ(m->network.crystalline_slab, slab->crystalline) << id;
-    EXPECT_EQ(m->network.psi6_bed, bed->mean_psi6) << id;
+    EXPECT_NEAR(*m->network.psi6_bed, bed->mean_psi6, 1e-13) << id;
     EXPECT_EQ(m->network.crystalline_bed, bed->crystalline) << id;
   }
   EXPECT_EQ(slab_smaller, 9) << "the slab of every snapshot leaves grains out";
@@ -428,11 +431,10 @@ TEST(NetanAnalyze, APeriodicSnapshotUsesTheTorusAndTheWholeBox) {
   EXPECT_NEAR(m->network.sigma_xx, 16.0, 1e-12);
   EXPECT_NEAR(m->network.sigma_yy, 16.0, 1e-12);
   EXPECT_NEAR(m->network.sigma_xy, 0.0, 1e-12);
-  // The order on the torus: four neighbours at right angles, psi6 = |1 - 1 + 1 - 1| / 4 = 0 up to
-  // the round-off of sin(6 theta) at multiples of pi/2 (a few 1e-16); no crystal. A periodic box
-  // has no phi slab: the slab's values are the whole box's.
-  ASSERT_TRUE(m->network.psi6_bed.has_value());
-  EXPECT_NEAR(*m->network.psi6_bed, 0.0, 1e-15);
+  // The order on the torus: four neighbours at right angles, psi6 = |1 - 1 + 1 - 1| / 4 = 0
+  // (exactly: the sixth powers of bonds along the axes are); no crystal. A periodic box has no
+  // phi slab: the slab's values are the whole box's.
+  EXPECT_EQ(m->network.psi6_bed, 0.0);
   EXPECT_EQ(m->network.crystalline_bed, 0.0);
   EXPECT_EQ(m->network.psi6_slab, m->network.psi6_bed);
   EXPECT_EQ(m->network.crystalline_slab, m->network.crystalline_bed);

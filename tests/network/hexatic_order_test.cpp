@@ -1,6 +1,7 @@
 // Tests of the hexatic order: lattices whose psi6 is known (triangular 1, square 0, in any
 // orientation), a jittered lattice, the skipped grains without neighbours, and the cell list
-// against every pair tested (open, periodic, a box of fewer than three cells, a grain far away).
+// against every pair tested (open, periodic, a box of fewer than three cells, a grain far away)
+// and against psi6 written by its definition.
 #include "gn/network/hexatic_order.hpp"
 
 #include <gtest/gtest.h>
@@ -57,8 +58,9 @@ constexpr int kColumns = 10, kRows = 12;
 // Every row but the first and the last (rows 1 .. 10).
 const Region kInnerRows = Region::slab(0.5 * kRowHeight, (kRows - 1.5) * kRowHeight);
 
-// Round-off: lattice coordinates and atan2 put each phase 6 theta within a few 1e-15 rad of its
-// exact value, which moves psi6 by less than 1e-14; 1e-12 leaves room and catches any real error.
+// Round-off: the lattice coordinates (rows sqrt 3 / 2 apart) and the sixth power of a bond round
+// each term exp(6 i theta) by a few 1e-16, so psi6 is off by less than 1e-14; 1e-12 leaves room
+// and still catches any real error (a bond counted wrongly moves psi6 by 0.1 or more).
 constexpr double kRoundOff = 1e-12;
 
 TEST(HexaticOrder, ATriangularLatticeHasPsi6OneAndItsInnerGrainsAreCrystalline) {
@@ -245,7 +247,12 @@ void PrintTo(const SearchCase& c, std::ostream* os) { *os << c.name; }
 
 class CellListAgainstAllPairs : public ::testing::TestWithParam<SearchCase> {};
 
-TEST_P(CellListAgainstAllPairs, SameNeighboursAndTheSamePsi6ToTheBit) {
+// The reference writes exp(6 i theta) by its definition (atan2, cos, sin), the library as the
+// sixth power of the unit bond: each term rounds by a few 1e-16 either way, so psi6 (a mean of at
+// most a dozen terms) agrees to well within 1e-13.
+constexpr double kTwoFormulas = 1e-13;
+
+TEST_P(CellListAgainstAllPairs, TheSameNeighboursAndPsi6) {
   const Packing& p = GetParam().packing;
   for (const double cutoff : {1.05, 1.2, 1.5}) {
     const gn::test::ReferenceOrder want = gn::test::hexatic_by_all_pairs(disks_of(p), cutoff);
@@ -257,15 +264,17 @@ TEST_P(CellListAgainstAllPairs, SameNeighboursAndTheSamePsi6ToTheBit) {
       EXPECT_EQ(std::vector<int>(found.begin(), found.end()), want.neighbours[i])
           << "grain " << i << ", cutoff " << cutoff;
       EXPECT_EQ(got.neighbour_counts()[i], static_cast<int>(want.neighbours[i].size())) << i;
-      // The same terms in the same order (ascending j) with the same operations: equal bits.
-      EXPECT_EQ(got.psi6()[i], want.psi6[i]) << "grain " << i << ", cutoff " << cutoff;
+      EXPECT_NEAR(got.psi6()[i], want.psi6[i], kTwoFormulas)
+          << "grain " << i << ", cutoff " << cutoff;
+      // Then the crystal rule decides alike (checked: no psi6 lies that close to 0.8).
+      EXPECT_GT(std::abs(want.psi6[i] - kCrystalPsi6), kTwoFormulas) << i;
       bonds += near.count(i);
     }
     EXPECT_GT(bonds, p.size()) << "a case without neighbours tests nothing";
     const auto region = gn::test::reference_region(want, [](int) { return true; });
     const RegionOrder all = got.over(Region::whole());
     ASSERT_TRUE(region.has_value());
-    EXPECT_EQ(*all.mean_psi6, region->mean_psi6);
+    EXPECT_NEAR(*all.mean_psi6, region->mean_psi6, kTwoFormulas);
     EXPECT_EQ(*all.crystalline_fraction, region->crystalline);
   }
 }

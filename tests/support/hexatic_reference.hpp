@@ -1,6 +1,7 @@
 // The local hexatic order written out from its definition over every pair of grains: the
 // reference that gn::network's cell list and what netan analyze stores are checked against.
-// O(N^2), tests only; it uses nothing of gn::network.
+// O(N^2), tests only; it uses nothing of gn::network, and writes exp(6 i theta) with atan2, cos
+// and sin where the library takes the sixth power of the unit bond.
 #pragma once
 
 #include <cmath>
@@ -23,7 +24,7 @@ struct ReferenceOrder {
 };
 
 /// Neighbours: |x_j - x_i| < cutoff (r_i + r_j), the nearest image in a periodic box; psi6_i =
-/// |(1/n_i) sum_j exp(6 i theta_ij)| summed in ascending j.
+/// |(1/n_i) sum_j exp(6 i theta_ij)|.
 inline ReferenceOrder hexatic_by_all_pairs(const Disks& d, double cutoff) {
   const auto nearest = [](double v, const std::optional<double>& side) {
     return side ? v - *side * std::nearbyint(v / *side) : v;

@@ -16,10 +16,14 @@ void HexaticOrder::run() {
   for (int i = 0; i < n; ++i) {
     double re = 0.0, im = 0.0;
     for (const int j : near.of(i)) {
+      // exp(6 i theta) = (z / |z|)^6 for the bond z = dx + i dy: z^2 = a + i b, z^6 = (a + i b)^3,
+      // over |z|^6. Rejected: atan2, cos and sin, the definition written out, with which the
+      // order took half as long again (BM_HexaticOrder512); both round to a few 1e-16.
       const Vec2 d = centre_separation(packing_, i, j);
-      const double angle = 6.0 * std::atan2(d.y(), d.x());
-      re += std::cos(angle);
-      im += std::sin(angle);
+      const double a = d.x() * d.x() - d.y() * d.y(), b = 2.0 * d.x() * d.y();
+      const double r2 = d.x() * d.x() + d.y() * d.y(), r6 = r2 * r2 * r2;
+      re += (a * a * a - 3.0 * a * b * b) / r6;
+      im += (3.0 * a * a * b - b * b * b) / r6;
     }
     n_neighbours_[i] = near.count(i);
     if (n_neighbours_[i] > 0) psi6_[i] = std::hypot(re, im) / n_neighbours_[i];
