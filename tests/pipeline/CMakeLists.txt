@@ -1,7 +1,7 @@
-# Python unit tests of the pipeline's analysis, of the schema's state views, of
-# scripts/hexatic-order.py and of bench/project-paper's schedule (standard library only; seconds).
+# Python unit tests of the pipeline's analysis, of the schema's state views and of
+# bench/project-paper's schedule (standard library only; seconds).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-foreach(name report_test state_views_test hexatic_order_test project_paper_test)
+foreach(name report_test state_views_test project_paper_test)
   add_test(NAME pipeline.${name}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py -v)
 endforeach()
