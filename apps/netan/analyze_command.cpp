@@ -172,7 +172,8 @@ int analyze_command(int argc, char** argv) {
           "                     [--contact-region R] [--force-region R] [--jobs N]\n"
           "Analyses every stored snapshot not yet analysed with these parameters and this netan's\n"
           "analysis identity (netan --identity) and writes the metric tables (see\n"
-          "docs/network.md). Periodic snapshots always use the whole box.\n"
+          "docs/network.md). Periodic snapshots always use the whole box. The hexatic order\n"
+          "is measured over the phi slab and the whole bed, whatever the regions.\n"
           "Nothing on stdout; progress and messages on stderr (-q: only errors).\n\n",
           vm))
     return 0;
