@@ -290,7 +290,7 @@ def fmt_optional(v: Optional[float]):
 def mark(c):
     """A branch-test cell's marks: * where the CIs that allow for correlated taps separate, ?
     where they do but one is unreliable, † where only the paper's CIs would separate."""
-    return report.MARKS[c.verdict] + ("†" if c.verdict_paper == "sep" and c.verdict != "sep"
+    return report.MARKS[c.verdict] + ("†" if c.verdict_paper == "sep" and c.verdict == "ovl"
                                       else "")
 
 

@@ -106,6 +106,16 @@ class Verdicts(unittest.TestCase):
         self.assertEqual((polygons.verdict, contrast.verdict), ("not comparable",) * 2)
 
 
+class Marks(unittest.TestCase):
+    def test_a_dagger_only_where_the_papers_ci_alone_separates(self):
+        e = report.Estimate
+        overlap = report.Cell("triangles", e(8, 3, 0.5), e(11, 1.5, 0.5), 0.375, "ovl", "sep")
+        unsure = report.Cell("triangles", e(8, 1, 0.5, reliable=False), e(11, 1.5, 0.5), 0.375,
+                             "unsure", "sep")
+        both = report.Cell("triangles", e(8, 1, 0.5), e(11, 1.5, 0.5), 0.375, "sep", "sep")
+        self.assertEqual([page.mark(c) for c in (overlap, unsure, both)], ["†", "?", "*"])
+
+
 class ForceFindings(unittest.TestCase):
     def write(self, folder, name, header, rows):
         with open(os.path.join(folder, name + ".csv"), "w", newline="") as f:
