@@ -26,7 +26,7 @@ DATA_FILES = ("tapped", "compressed", "force_networks", "force_histograms", "pol
               "phi_per_tap", "summary_all")
 # The descriptors of the branch test on the page, in this order.
 BRANCH_COLUMNS = ("⟨k⟩", "⟨l⟩", "D", "triangles", "squares", "pentagons", "hexagons",
-                  "heptagons", "Tr Σ")
+                  "heptagons", "8+ polygons", "Tr Σ", "crystalline (φ slab)")
 POLYGONS = ("triangles", "squares", "pentagons", "hexagons", "heptagons", "8+ polygons")
 
 
