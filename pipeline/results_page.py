@@ -197,6 +197,32 @@ def branch_findings(analysis):
     return [polygons, contrast]
 
 
+# A bed counts as ordered when more than this share of its phi slab's grains is crystalline
+# (six neighbours and psi6 > 0.8, docs/network.md): a tenth of the grains in hexagonal patches.
+ORDERED = 0.1
+
+
+def order_findings(sweep):
+    """Section 2 of the paper: the incommensurate box keeps the bed of equal disks disordered."""
+    values = [(s, s.values.get("crystalline_slab")) for s in sweep.tapped]
+    values = [(s, e) for s, e in values if e is not None and e.mean is not None]
+    if not values:
+        return []
+    top = max(values, key=lambda se: se[1].mean)
+    reference = [e for s in sweep.compressed
+                 if (e := s.values.get("crystalline_slab")) is not None and e.mean is not None]
+    scale = (f"; the compressed (bidisperse) references: {report.fmt(reference[0], 2)}"
+             if reference else "")
+    return [Finding(
+        "§2", "the box of 13.39 d, incommensurate with the grains, prevents a regular network "
+        "of contacts (crystallisation) in spite of the grains being monosized",
+        "crystalline share of the φ slab's grains " +
+        ", ".join(f"{s.gamma:g}: {report.fmt(e, 2)}" for s, e in values) + scale,
+        "differ" if top[1].mean > ORDERED else "agree",
+        "the bed of equal disks orders at weak and strong taps: docs/studies/paper-run.md, "
+        "\"How crystalline the beds are\"")]
+
+
 def force_findings(data):
     """Figs. 5, 6 and 7 from the data files."""
     giant = read_series(data, "force_networks", "gc")
@@ -390,8 +416,9 @@ def main():
     args = p.parse_args()
     sweep = report.load(args.db, args.sweep, args.states_sql)
     analysis = report.analyse(sweep)
-    findings = (phi_findings(sweep, analysis) + trend_findings(sweep, analysis) +
-                branch_findings(analysis) + force_findings(args.data))
+    findings = (phi_findings(sweep, analysis) + order_findings(sweep) +
+                trend_findings(sweep, analysis) + branch_findings(analysis) +
+                force_findings(args.data))
     os.makedirs(os.path.join(args.o, "figures"), exist_ok=True)
     os.makedirs(os.path.join(args.o, "data"), exist_ok=True)
     for name, _ in report.FIGURES:

@@ -106,6 +106,20 @@ class Verdicts(unittest.TestCase):
         self.assertEqual((polygons.verdict, contrast.verdict), ("not comparable",) * 2)
 
 
+class Order(unittest.TestCase):
+    def test_a_tenth_of_the_slab_in_crystals_is_an_ordered_bed(self):
+        # 5% and 8% crystalline: disordered as the paper says; 30% at one Gamma: ordered.
+        a = state(2, (0.83, 0.001), crystalline_slab=(0.05, 0.01))
+        b = state(4, (0.80, 0.001), crystalline_slab=(0.08, 0.01))
+        sweep = report.Sweep(db="", tapped=[a, b], compressed=[], runs=[])
+        self.assertEqual(page.order_findings(sweep)[0].verdict, "agree")
+        b.values["crystalline_slab"] = report.Estimate(0.3, 0.02, ci_paper=0.02)
+        self.assertEqual(page.order_findings(sweep)[0].verdict, "differ")
+        # An analysis without the order has no row.
+        del a.values["crystalline_slab"], b.values["crystalline_slab"]
+        self.assertEqual(page.order_findings(sweep), [])
+
+
 class Marks(unittest.TestCase):
     def test_a_dagger_only_where_the_papers_ci_alone_separates(self):
         e = report.Estimate
