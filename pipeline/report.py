@@ -63,7 +63,8 @@ class Estimate:
     """A state's mean of one quantity: ci, the 95% CI allowing for correlated taps (the one that
     decides), and ci_paper, the paper's 1.96 s/sqrt(n); None where undefined (n = 1). A constant
     (a value the protocol sets, e.g. a requested phi) has no CI and is exact: it counts as 0 in a
-    comparison. reliable: the CI rests on n_eff >= 40 effective taps. mean is None when the
+    comparison. reliable: the CI rests on n_eff >= 40 effective taps; tau, the integrated
+    autocorrelation time they come from (n_eff = n / (2 tau)). mean is None when the
     analysis did not measure the quantity (the hexatic order before schema 10): shown as '—',
     never compared."""
     mean: Optional[float]
@@ -72,6 +73,7 @@ class Estimate:
     n_eff: Optional[float] = None
     reliable: bool = True
     constant: bool = False
+    tau: Optional[float] = None
 
     def bound(self, paper=False):
         """The half-width that comparisons use: the CI (with paper: the paper's), 0 for a
@@ -123,7 +125,8 @@ def estimate(row, stem):
     """A quantity's Estimate from a row of state_part_summary (or the states view over it)."""
     ci, var = row[stem + "_ci"], row[stem + "_var"]
     return Estimate(row[stem + "_mean"], ci, row[stem + "_ci_paper"], row[stem + "_n_eff"],
-                    bool(row[stem + "_reliable"]), constant=ci is None and var is not None)
+                    bool(row[stem + "_reliable"]), constant=ci is None and var is not None,
+                    tau=row[stem + "_tau"])
 
 
 def load(db, sweep_name, states_sql):
@@ -139,7 +142,7 @@ def load(db, sweep_name, states_sql):
         halves = {}
         for h in con.execute(
                 "SELECT p.state_kind, p.state_run, p.state_seq, p.part, p.phi_mean, p.phi_ci, "
-                "p.phi_ci_paper, p.phi_var, p.phi_n_eff, p.phi_reliable "
+                "p.phi_ci_paper, p.phi_var, p.phi_tau, p.phi_n_eff, p.phi_reliable "
                 "FROM state_part_summary p JOIN sweep_states ss ON ss.role = p.state_kind AND "
                 "ss.state_run = p.state_run WHERE p.part > 0 AND p.analysis_id = "
                 "(SELECT max(analysis_id) FROM analyses) ORDER BY p.part"):
@@ -363,6 +366,11 @@ def fmt_paper(e):
     return "—" if e.ci_paper is None else f"{e.ci_paper:.2g}"
 
 
+def fmt_n_eff(e):
+    """The effective number of independent taps behind an estimate's CI."""
+    return "—" if e.n_eff is None else f"{e.n_eff:.0f}"
+
+
 def comparison_table(rows, first):
     if not rows:
         return "<p><em>none</em></p>"
@@ -425,9 +433,8 @@ def state_table(states, title, labels, checks=None):
                       f"<td>{c.capped}</td>" if c else "<td></td>" * 3 + f"<td>{s.n_capped}</td>")
         key = f"{s.gamma:g}" if tapped else f"{s.seq}"
         phi = s.values["phi"]
-        n_eff = "—" if phi.n_eff is None else f"{phi.n_eff:.0f}"
         rows.append(f"<tr><td>{key}</td><td>{s.n}</td><td>{html.escape(fmt(phi, digits=5))}</td>"
-                    f"<td>{fmt_paper(phi)}</td><td>{n_eff}</td>{cells}</tr>")
+                    f"<td>{fmt_paper(phi)}</td><td>{fmt_n_eff(phi)}</td>{cells}</tr>")
     return (f"<h2>{title}</h2><table><tr><th>{'Γ' if tapped else 'requested φ no.'}</th>"
             f"<th>n</th><th>φ ± CI</th><th>φ: paper's CI</th><th>φ: n_eff</th>{head}</tr>"
             f"{''.join(rows)}</table>")
@@ -526,9 +533,8 @@ def stdout_summary(preset, sweep, analysis):
         mark = "  <- minimum" if i == analysis.minimum else ""
         c = analysis.checks.get(s.run)
         phi = s.values["phi"]
-        n_eff = "—" if phi.n_eff is None else f"{phi.n_eff:.0f}"
         lines.append(f"  Gamma {s.gamma:6g}  n {s.n:4d}  phi {fmt(phi, digits=5)}  paper ± "
-                     f"{fmt_paper(phi)}  n_eff {n_eff}  {c.status if c else ''}{mark}"
+                     f"{fmt_paper(phi)}  n_eff {fmt_n_eff(phi)}  {c.status if c else ''}{mark}"
                      + (f"  (relaxation capped in {s.n_capped} kept taps)" if s.n_capped else ""))
     if analysis.pairs:
         lines.append("secondary pairs (two tapped states whose phi CIs overlap, anywhere in the "

@@ -67,6 +67,12 @@ def crossing(points, level):
     return None
 
 
+def width_of(points):
+    """The f* range over which the curve falls from 0.9 to 0.1; None if it does not."""
+    hi, lo = crossing(points, 0.9), crossing(points, 0.1)
+    return lo - hi if hi is not None and lo is not None else None
+
+
 def tail_fraction(points, start):
     """The share of the forces with f_n above `start`: the histogram's density times the bin
     width, summed over the bins at or above it (points: bin centres, equally spaced)."""
@@ -234,8 +240,7 @@ def force_findings(data):
     jammed = [(key, pts) for key, pts in compressed if "above φ_J" in key[1]]
     if jammed:
         key, pts = jammed[-1]
-        half, hi, lo = crossing(pts, 0.5), crossing(pts, 0.9), crossing(pts, 0.1)
-        width = lo - hi if lo is not None and hi is not None else None
+        half, width = crossing(pts, 0.5), width_of(pts)
         widths = [w for _, p in tapped if (w := width_of(p)) is not None]
         found.append(Finding(
             "Fig. 5", "the jammed compressed packing's force network falls apart sharply at "
@@ -297,11 +302,6 @@ def force_findings(data):
     return found
 
 
-def width_of(points):
-    hi, lo = crossing(points, 0.9), crossing(points, 0.1)
-    return lo - hi if hi is not None and lo is not None else None
-
-
 def phi_of(label):
     """The phi in a tapped state's label 'Γ = g (φ = x)'."""
     return float(label.rsplit("φ = ", 1)[1].rstrip(")"))
@@ -337,10 +337,9 @@ def state_table(sweep):
              "|---|---|---|---|---|---|---|---|---|"]
     for s in sweep.tapped:
         phi = s.values["phi"]
-        tau = "—" if phi.n_eff is None or phi.n_eff == 0 else f"{s.n / (2 * phi.n_eff):.1f}"
-        n_eff = "—" if phi.n_eff is None else f"{phi.n_eff:.0f}"
+        tau = "—" if phi.tau is None else f"{phi.tau:.1f}"
         lines.append(f"| {s.gamma:g} | {s.n} | {report.fmt(phi, 5)} | {report.fmt_paper(phi)} | "
-                     f"{tau} | {n_eff} | {report.fmt(s.values['mean_degree'])} | "
+                     f"{tau} | {report.fmt_n_eff(phi)} | {report.fmt(s.values['mean_degree'])} | "
                      f"{report.fmt(s.values['n3'], 3)} | {report.fmt(s.values['n6'], 3)} |")
     return "\n".join(lines)
 
